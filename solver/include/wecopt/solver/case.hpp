@@ -1,0 +1,115 @@
+#pragma once
+// A case: everything one simulation needs, read from JSON and validated.
+// Geometry, fluid, numerics and gauges are the core; later modules add
+// sections (waves, devices, bodies) through register_case_section.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wecopt/solver/motion.hpp"
+#include "wecopt/solver/vec2.hpp"
+
+namespace wecopt {
+
+class Monitor;
+class FieldReader;
+
+// A wall: either an open polyline whose solid side is to the left or right
+// of its direction of travel, or a closed solid polygon. Filled with
+// `layers` layers of wall particles on the solid side.
+struct WallSpec {
+  std::string name;
+  std::vector<Vec2> points;
+  bool closed = false;           // polygon (solid inside) vs polyline
+  bool solid_on_right = true;    // polylines only
+  int layers = 4;
+  std::shared_ptr<const WallMotion> motion;  // null: fixed
+};
+
+struct FluidRegion {
+  std::vector<Vec2> polygon;  // a rectangle is stored as its 4 corners
+};
+
+struct FluidProperties {
+  double rho0 = 1000.0;  // kg/m^3
+  double nu = 1e-6;      // m^2/s
+  double gamma = 7.0;    // Tait exponent (2.3)
+};
+
+struct Numerics {
+  double h_over_dx = 1.33;
+  double cfl = 0.4;                 // (2.14)
+  double force_cfl = 0.25;
+  std::optional<double> c0;         // overrides the c0 rule
+  int density_filter_interval = 30; // Shepard filter (2.11), every N steps
+  double vfs_epsilon = 0.075;       // (2.12), dimensionless
+  double apd_beta = 0.04;           // (2.13)
+  double free_surface_ratio = 0.65;
+  double csph_min_det = 0.3;        // below: B_i = I
+  int csph_min_neighbours = 10;
+  double viscosity_K = 8.0;         // K = 2(n + 2)
+  double density_limit = 0.1;       // |rho/rho0 - 1| allowed before a run is unstable
+  double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
+};
+
+enum class GaugeKind { elevation, point };
+struct GaugeSpec {
+  std::string name;
+  GaugeKind kind = GaugeKind::elevation;
+  double x = 0, z = 0;
+};
+
+struct Case {
+  std::string name;
+  double dx = 0;
+  double end_time = 0;
+  double output_interval = 0;   // particle snapshots
+  double sample_interval = 0;   // gauges and monitors
+  bool write_snapshots = true;
+  Vec2 gravity{0, -9.81};
+  FluidProperties fluid;
+  Numerics numerics;
+  std::vector<WallSpec> walls;
+  std::vector<FluidRegion> fluid_regions;
+  std::vector<GaugeSpec> gauges;
+  std::optional<Vec2> domain_min, domain_max;  // particles leaving it are lost
+
+  // Set by a waves section: wave celerity c_w in (2.14), and the largest
+  // group velocity for the c0 rule. Zero without waves.
+  double wave_celerity = 0;
+  double max_group_velocity = 0;
+  // Monitors added by sections (devices, wave analysis) and by the gauges.
+  std::vector<std::shared_ptr<Monitor>> monitors;
+
+  // The case as read, every default filled in: the identity of the case.
+  nlohmann::json canonical;
+
+  double smoothing_length() const { return numerics.h_over_dx * dx; }
+  double particle_mass() const { return fluid.rho0 * dx * dx; }
+};
+
+// A section of a case file owned by another module (e.g. "waves",
+// "device"). Sections run after the core fields, in registration order;
+// a section may add walls, fluid regions, gauges and monitors.
+using CaseSection = std::function<void(FieldReader&, Case&)>;
+void register_case_section(const std::string& key, CaseSection section);
+
+// Reads and validates a case. Throws CaseError naming every bad field.
+Case parse_case(const nlohmann::json& j);
+Case load_case_file(const std::string& path);
+
+// Hash of the canonical JSON with numbers rounded to 10 significant
+// digits, so 3.3 and 3.3000000001 are one case.
+std::string canonical_hash(const nlohmann::json& canonical);
+// The same rounding, applied to a JSON value (used for the hash and stored).
+nlohmann::json round_numbers(const nlohmann::json& j, int significant_digits = 10);
+
+// The c0 rule: an explicit override, else 25 x the largest group velocity
+// with waves, else 10 sqrt(g H_max) with H_max the tallest water column.
+double speed_of_sound(const Case& c);
+
+}  // namespace wecopt

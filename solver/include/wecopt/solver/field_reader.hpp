@@ -1,0 +1,59 @@
+#pragma once
+// Reads one JSON object of a case with validation: every field read is
+// checked against its allowed range, every problem is collected with its
+// JSON-pointer path, and fields nobody read are reported as unknown.
+// Sections added by later modules (waves, devices, bodies) use the same
+// reader so every message has the same shape.
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wecopt/solver/error.hpp"
+#include "wecopt/solver/vec2.hpp"
+
+namespace wecopt {
+
+class FieldReader {
+ public:
+  // `errors` is shared by a reader and the readers of its sub-objects.
+  FieldReader(const nlohmann::json& object, std::string path, std::vector<FieldError>& errors);
+
+  const std::string& path() const { return path_; }
+  bool has(const std::string& key) const;
+  const nlohmann::json* raw(const std::string& key);  // marks the key as read
+
+  // A number in [lo, hi]; `fallback` when absent (nullopt: required).
+  double number(const std::string& key, std::optional<double> fallback, double lo, double hi);
+  std::optional<double> optional_number(const std::string& key, double lo, double hi);
+  long integer(const std::string& key, std::optional<long> fallback, long lo, long hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, std::optional<std::string> fallback,
+                     const std::vector<std::string>& allowed = {});
+  Vec2 point(const std::string& key, std::optional<Vec2> fallback = std::nullopt);
+  std::vector<Vec2> points(const std::string& key, std::size_t min_count);
+
+  // Sub-object or array of sub-objects; `visit` is called with a reader for each.
+  void object(const std::string& key, bool required, const std::function<void(FieldReader&)>& visit);
+  void array(const std::string& key, bool required, const std::function<void(FieldReader&, std::size_t)>& visit);
+
+  void fail(const std::string& key, const std::string& message);
+  // Reports every key of the object that was never read.
+  void finish();
+
+  std::string child(const std::string& key) const { return path_ + "/" + key; }
+
+ private:
+  const nlohmann::json& obj_;
+  std::string path_;
+  std::vector<FieldError>& errors_;
+  std::set<std::string> read_;
+};
+
+// Formats errors as "field: message" lines.
+std::string format_errors(const std::vector<FieldError>& errors);
+
+}  // namespace wecopt

@@ -1,0 +1,32 @@
+#pragma once
+// Prescribed motion of a wall: every wall particle follows r(t) given its
+// position r0 at t = 0. Paddles (flap, piston) are motions of this kind.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "wecopt/solver/vec2.hpp"
+
+namespace wecopt {
+
+class FieldReader;
+struct Case;
+
+class WallMotion {
+ public:
+  virtual ~WallMotion() = default;
+  virtual Vec2 position(Vec2 r0, double t) const = 0;
+  virtual Vec2 velocity(Vec2 r0, double t) const = 0;
+  virtual Vec2 acceleration(Vec2 r0, double t) const = 0;
+};
+
+// A motion type readable from a case file: `"motion": {"type": NAME, ...}`.
+// The factory reads its own fields from the reader; `c` is the case read so
+// far (dx, gravity, fluid, waves), for motions that derive from it.
+using MotionFactory = std::function<std::shared_ptr<const WallMotion>(FieldReader&, const Case& c)>;
+void register_motion(const std::string& type, MotionFactory factory);
+std::shared_ptr<const WallMotion> make_motion(FieldReader& r, const Case& c);
+
+}  // namespace wecopt

@@ -1,0 +1,38 @@
+#pragma once
+// What a monitor may see of a running simulation: read-only particles and
+// SPH interpolation at arbitrary points, through the neighbour grid.
+#include <functional>
+
+#include "wecopt/solver/case.hpp"
+#include "wecopt/solver/particles.hpp"
+
+namespace wecopt {
+
+// Fluid quantities at a point, by Shepard-normalised SPH interpolation.
+struct PointSample {
+  Vec2 velocity;
+  double pressure = 0;
+  double density = 0;
+  double kernel_sum = 0;  // sum_j V_j W(r - r_j): ~1 inside the fluid, 0 outside
+};
+
+class SimulationView {
+ public:
+  virtual ~SimulationView() = default;
+  virtual const Case& case_spec() const = 0;
+  virtual const ParticleSet& particles() const = 0;
+  virtual double time() const = 0;
+  virtual long step() const = 0;
+  virtual double dt() const = 0;
+  virtual double smoothing_length() const = 0;
+  virtual double speed_of_sound() const = 0;
+  // Calls f(j, r - r_j, W) for every fluid particle j within the support of r.
+  virtual void for_each_fluid_near(Vec2 r, const std::function<void(std::size_t, Vec2, double)>& f) const = 0;
+  virtual PointSample sample_point(Vec2 r) const = 0;
+  // Free-surface elevation at x: highest z where the fluid kernel sum is 0.5.
+  virtual double surface_elevation(double x) const = 0;
+  // Vorticity of particle i, sum_j V_j (u_j - u_i) x (B_i grad_i W_ij).
+  virtual double vorticity(std::size_t i) const = 0;
+};
+
+}  // namespace wecopt
