@@ -1,0 +1,14 @@
+#pragma once
+// The wecopt subcommands. Each takes the arguments after its name.
+namespace wecopt::cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*main)(int argc, char** argv);
+};
+
+int sim_main(int argc, char** argv);
+int analyze_main(int argc, char** argv);
+
+}  // namespace wecopt::cli
