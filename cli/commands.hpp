@@ -9,6 +9,5 @@ struct Command {
 };
 
 int sim_main(int argc, char** argv);
-int analyze_main(int argc, char** argv);
 
 }  // namespace wecopt::cli

@@ -54,6 +54,8 @@ struct Numerics {
   double viscosity_K = 8.0;         // K = 2(n + 2)
   double density_limit = 0.1;       // |rho/rho0 - 1| allowed before a run is unstable
   double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
+  double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
+  double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
 };
 
 enum class GaugeKind { elevation, point };
@@ -82,8 +84,9 @@ struct Case {
   // group velocity for the c0 rule. Zero without waves.
   double wave_celerity = 0;
   double max_group_velocity = 0;
-  // Monitors added by sections (devices, wave analysis) and by the gauges.
-  std::vector<std::shared_ptr<Monitor>> monitors;
+  // Monitors added by sections (devices, wave analysis): each run makes
+  // its own, so one Case can be run many times.
+  std::vector<std::function<std::shared_ptr<Monitor>(const Case&)>> monitors;
 
   // The case as read, every default filled in: the identity of the case.
   nlohmann::json canonical;

@@ -23,6 +23,9 @@ class CaseError : public std::runtime_error {
   std::vector<FieldError> errors_;
 };
 
+// Formats errors as "field: message" lines.
+std::string format_errors(const std::vector<FieldError>& errors);
+
 // A run that went wrong while stepping: the step, the time and the cause.
 class SimulationError : public std::runtime_error {
  public:

@@ -20,7 +20,10 @@ namespace wecopt {
 class FieldReader {
  public:
   // `errors` is shared by a reader and the readers of its sub-objects.
-  FieldReader(const nlohmann::json& object, std::string path, std::vector<FieldError>& errors);
+  // When `canonical` is given, every value read is written there as it was
+  // understood, defaults included: that is the canonical form of the case.
+  FieldReader(const nlohmann::json& object, std::string path, std::vector<FieldError>& errors,
+              nlohmann::json* canonical = nullptr);
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const;
@@ -50,10 +53,13 @@ class FieldReader {
   const nlohmann::json& obj_;
   std::string path_;
   std::vector<FieldError>& errors_;
+  nlohmann::json* out_;
   std::set<std::string> read_;
+  template <class T>
+  T keep(const std::string& key, T value) {
+    if (out_) (*out_)[key] = value;
+    return value;
+  }
 };
-
-// Formats errors as "field: message" lines.
-std::string format_errors(const std::vector<FieldError>& errors);
 
 }  // namespace wecopt

@@ -33,11 +33,20 @@ struct ParticleSet {
   std::vector<real> x_n, z_n, u_n, w_n, rho_n;
 
   std::size_t size() const { return x.size(); }
+  std::size_t count(ParticleKind k) const;
   void resize(std::size_t n);
   void add(ParticleKind k, int grp, Vec2 r, real density);
-  // Applies `order` (new index -> old index) to every array; `scratch` is reused.
-  void permute(const std::vector<std::uint32_t>& order, std::vector<real>& scratch);
+  // Applies `order` (new index -> old index) to every array.
+  void permute(const std::vector<std::uint32_t>& order);
   std::size_t bytes_per_particle() const;
+
+ private:
+  // Reused by permute so a re-sort allocates nothing once sizes settle.
+  std::vector<real> scratch_real_;
+  std::vector<std::int32_t> scratch_int_;
+  std::vector<std::uint16_t> scratch_u16_;
+  std::vector<std::uint8_t> scratch_u8_;
+  std::vector<ParticleKind> scratch_kind_;
 };
 
 }  // namespace wecopt

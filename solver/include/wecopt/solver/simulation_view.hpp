@@ -22,7 +22,7 @@ class SimulationView {
   virtual const Case& case_spec() const = 0;
   virtual const ParticleSet& particles() const = 0;
   virtual double time() const = 0;
-  virtual long step() const = 0;
+  virtual long steps() const = 0;  // steps taken so far
   virtual double dt() const = 0;
   virtual double smoothing_length() const = 0;
   virtual double speed_of_sound() const = 0;

@@ -1,0 +1,8 @@
+file(GLOB WECOPT_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(wecopt ${WECOPT_CLI_SRC})
+target_link_libraries(wecopt PRIVATE wecopt_solver)
+foreach(lib wecopt_waves wecopt_devices wecopt_optimizer wecopt_db wecopt_server)
+  if(TARGET ${lib})
+    target_link_libraries(wecopt PRIVATE ${lib})
+  endif()
+endforeach()

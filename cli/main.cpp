@@ -1,0 +1,41 @@
+// wecopt: design wave energy converters with an embedded WCSPH solver.
+#include <cstdio>
+#include <cstring>
+#include <iterator>
+
+#include "commands.hpp"
+
+namespace {
+
+using wecopt::cli::Command;
+
+const Command commands[] = {
+    {"sim", "run one case file and write its results", wecopt::cli::sim_main},
+};
+
+void usage(FILE* to) {
+  std::fprintf(to,
+               "usage: wecopt <command> [options]\n\n"
+               "Designs wave energy converters with a 2D WCSPH solver.\n\ncommands:\n");
+  for (const auto& c : commands) std::fprintf(to, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(to, "\n`wecopt <command> --help` describes each command's options.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    extern const char* wecopt_version_string();
+    std::printf("%s\n", wecopt_version_string());
+    return 0;
+  }
+  for (const auto& c : commands)
+    if (!std::strcmp(argv[1], c.name)) return c.main(argc - 2, argv + 2);
+  std::fprintf(stderr, "wecopt: unknown command '%s'\n\n", argv[1]);
+  usage(stderr);
+  return 2;
+}

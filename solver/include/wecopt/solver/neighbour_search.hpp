@@ -1,0 +1,65 @@
+#pragma once
+// Cell-linked neighbour search, O(N): particles are sorted by cell (a
+// counting sort, so neighbours sit close in memory) and each particle gets
+// a Verlet list of everything within the support plus a skin. The lists
+// are rebuilt only when some particle has moved half the skin, and every
+// pass of a step reuses them.
+#include <cstdint>
+#include <vector>
+
+#include "wecopt/solver/particles.hpp"
+
+namespace wecopt {
+
+class NeighbourSearch {
+ public:
+  // Particles outside [lo, hi] are marked lost by the caller before a rebuild.
+  void configure(Vec2 lo, Vec2 hi, real support, real skin);
+
+  // Sorts `p` by cell and rebuilds every list. Wall particles list only
+  // fluid and body neighbours: walls never interact with walls.
+  void rebuild(ParticleSet& p);
+  // True when the lists no longer cover every pair within the support.
+  bool needs_rebuild(const ParticleSet& p) const;
+
+  std::uint32_t count(std::size_t i) const { return count_[i]; }
+  const std::uint32_t* list(std::size_t i) const { return &list_[i * stride_]; }
+  std::size_t stride() const { return stride_; }
+  real cutoff() const { return cutoff_; }
+  std::size_t rebuilds() const { return rebuilds_; }
+
+  // Calls f(j) for every particle in the cells that can hold points within
+  // the cutoff of r (the caller checks the distance).
+  template <class F>
+  void for_each_candidate(Vec2 r, F&& f) const {
+    const int ci = cell_coord(r.x, lo_.x), ck = cell_coord(r.z, lo_.z);
+    for (int dk = -1; dk <= 1; ++dk) {
+      const int k = ck + dk;
+      if (k < 0 || k >= nz_) continue;
+      for (int di = -1; di <= 1; ++di) {
+        const int c = ci + di;
+        if (c < 0 || c >= nx_) continue;
+        const std::size_t cell = static_cast<std::size_t>(k) * nx_ + c;
+        for (std::uint32_t j = cell_start_[cell]; j < cell_start_[cell + 1]; ++j) f(j);
+      }
+    }
+  }
+  std::size_t bytes_per_particle() const;
+
+ private:
+  int cell_coord(real v, real lo) const { return static_cast<int>((v - lo) * inv_cell_); }
+  std::size_t cell_of(real x, real z) const;
+
+  Vec2 lo_, hi_;
+  real cutoff_ = 0, skin_ = 0, inv_cell_ = 0;
+  int nx_ = 0, nz_ = 0;
+  std::size_t stride_ = 64;
+  std::size_t rebuilds_ = 0;
+  std::vector<std::uint32_t> cell_start_;  // nx*nz + 2 entries: last bin holds lost particles
+  std::vector<std::uint32_t> cell_;        // per particle, before sorting
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint32_t> count_, list_;
+  std::vector<real> x_built_, z_built_;     // positions at the last rebuild
+};
+
+}  // namespace wecopt

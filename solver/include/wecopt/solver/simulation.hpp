@@ -1,0 +1,97 @@
+#pragma once
+// One WCSPH simulation of the thesis' chapter 2 scheme. The time loop,
+// step by step:
+//   1. neighbour lists (rebuilt only when particles moved half the skin)
+//   2. evaluate: equation of state, number-density volumes and wall
+//      pressure (Adami et al. 2012), CSPH correction, continuity and momentum
+//   3. predictor half step, walls moved, evaluate again, corrector
+//   4. Shepard density filter every N steps
+//   5. VFS on free-surface particles, APD inside the fluid
+//   6. lost particles, stability checks
+#include <array>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wecopt/solver/equation_of_state.hpp"
+#include "wecopt/solver/kernel.hpp"
+#include "wecopt/solver/neighbour_search.hpp"
+#include "wecopt/solver/simulation_view.hpp"
+
+namespace wecopt {
+
+// Wall time spent in each pass of the time loop, in seconds.
+struct PassTimes {
+  double search = 0, state = 0, volume = 0, correction = 0, rates = 0, integrate = 0, filter = 0,
+         surface = 0, checks = 0;
+  static constexpr std::array<const char*, 9> names{"search", "state", "volume", "correction", "rates",
+                                                    "integrate", "filter", "surface", "checks"};
+  std::array<double, 9> values() const {
+    return {search, state, volume, correction, rates, integrate, filter, surface, checks};
+  }
+};
+
+class Simulation final : public SimulationView {
+ public:
+  explicit Simulation(const Case& c);
+
+  // One predictor-corrector step. Throws SimulationError when unstable.
+  void advance();
+
+  const Case& case_spec() const override { return case_; }
+  const ParticleSet& particles() const override { return p_; }
+  ParticleSet& mutable_particles() { return p_; }
+  double time() const override { return time_; }
+  long steps() const override { return step_; }
+  double dt() const override { return dt_; }
+  double smoothing_length() const override { return kernel_.h(); }
+  double speed_of_sound() const override { return eos_.c0; }
+  void for_each_fluid_near(Vec2 r, const std::function<void(std::size_t, Vec2, double)>& f) const override;
+  PointSample sample_point(Vec2 r) const override;
+  double surface_elevation(double x) const override;
+  double vorticity(std::size_t i) const override;
+
+  const KernelQuintic& kernel() const { return kernel_; }
+  const NeighbourSearch& neighbours() const { return search_; }
+  const TaitEquationOfState& equation_of_state() const { return eos_; }
+  const PassTimes& pass_times() const { return times_; }
+  std::size_t fluid_count() const { return n_fluid_; }
+  std::size_t lost_count() const { return n_lost_; }
+  double kinetic_energy() const;  // of the fluid, J per metre of width
+  double max_density_deviation() const;  // max |rho / rho0 - 1| over the fluid
+  std::size_t bytes_per_particle() const;
+
+  // Restart state: particles, time, step. Monitors are saved by the runner.
+  void save_state(std::ostream& out) const;
+  void load_state(std::istream& in);
+
+ private:
+  void build_particles();
+  void place_walls(double t);
+  void evaluate();  // rates at the current state
+  void equation_of_state_pass();
+  void volume_pass();
+  void correction_pass();
+  void rates_pass();
+  void density_filter_pass();
+  void surface_pass();
+  void mark_lost_and_check();
+  double next_dt() const;
+
+  Case case_;
+  KernelQuintic kernel_;
+  TaitEquationOfState eos_;
+  NeighbourSearch search_;
+  ParticleSet p_;
+  std::vector<real> scratch_a_, scratch_b_, scratch_c_;
+  PassTimes times_;
+  double time_ = 0, dt_ = 0, dt_first_ = 0;
+  long step_ = 0;
+  double mean_neighbours_ = 0;
+  double max_accel_ = 0;
+  std::size_t n_fluid_ = 0, n_lost_ = 0;
+  real mass_ = 0;
+};
+
+}  // namespace wecopt

@@ -1,0 +1,268 @@
+#include "wecopt/solver/case.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "wecopt/solver/error.hpp"
+#include "wecopt/solver/field_reader.hpp"
+#include "wecopt/solver/geometry.hpp"
+#include "wecopt/solver/sha256.hpp"
+
+namespace wecopt {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double max_particles = 5e6;
+
+std::vector<std::pair<std::string, CaseSection>>& sections() {
+  static std::vector<std::pair<std::string, CaseSection>> s;
+  return s;
+}
+std::mutex& sections_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::vector<Vec2> rectangle(Vec2 lo, Vec2 hi) { return {lo, {hi.x, lo.z}, hi, {lo.x, hi.z}}; }
+
+void read_numerics(FieldReader& r, Numerics& n) {
+  n.h_over_dx = r.number("h_over_dx", 1.33, 1.0, 2.0);
+  n.cfl = r.number("cfl", 0.4, 0.01, 1.0);
+  n.force_cfl = r.number("force_cfl", 0.25, 0.01, 1.0);
+  n.c0 = r.optional_number("c0", 1e-3, 1e5);
+  n.density_filter_interval = static_cast<int>(r.integer("density_filter_interval", 30, 0, 100000));
+  n.vfs_epsilon = r.number("vfs_epsilon", 0.075, 0.0, 1.0);
+  n.apd_beta = r.number("apd_beta", 0.04, 0.0, 1.0);
+  n.free_surface_ratio = r.number("free_surface_ratio", 0.65, 0.1, 0.95);
+  n.csph_min_det = r.number("csph_min_det", 0.3, 0.0, 1.0);
+  n.csph_min_neighbours = static_cast<int>(r.integer("csph_min_neighbours", 10, 0, 200));
+  n.viscosity_K = r.number("viscosity_K", 8.0, 0.0, 100.0);
+  n.density_limit = r.number("density_limit", 0.1, 0.001, 1.0);
+  n.neighbour_skin = r.number("neighbour_skin", 0.15, 0.0, 1.0);
+  n.delta_sph = r.number("delta_sph", 0.0, 0.0, 1.0);
+  n.artificial_viscosity = r.number("artificial_viscosity", 0.0, 0.0, 1.0);
+}
+
+void read_wall(FieldReader& r, std::size_t i, Case& c) {
+  WallSpec w;
+  w.name = r.string("name", "wall" + std::to_string(i));
+  const int shapes = r.has("polyline") + r.has("polygon") + r.has("rectangle");
+  if (shapes != 1) {
+    r.fail("", "needs exactly one of \"polyline\", \"polygon\" or \"rectangle\"");
+    r.raw("polyline"), r.raw("polygon"), r.raw("rectangle"), r.raw("solid_side");
+  } else if (r.has("polyline")) {
+    w.points = r.points("polyline", 2);
+    w.solid_on_right = r.string("solid_side", "right", {"right", "left"}) == "right";
+  } else if (r.has("polygon")) {
+    w.points = r.points("polygon", 3);
+    w.closed = true;
+    if (w.points.size() >= 3 && !polygon_is_simple(w.points)) r.fail("polygon", "must not cross itself");
+  } else {
+    r.object("rectangle", true, [&](FieldReader& q) {
+      const Vec2 lo = q.point("min"), hi = q.point("max");
+      if (hi.x <= lo.x || hi.z <= lo.z) q.fail("max", "must be above and to the right of min");
+      w.points = rectangle(lo, hi);
+    });
+    w.closed = true;
+  }
+  for (std::size_t k = 1; k < w.points.size(); ++k)
+    if (norm(w.points[k] - w.points[k - 1]) == 0) {
+      r.fail(w.closed ? "polygon" : "polyline", "has a repeated point at index " + std::to_string(k));
+      break;
+    }
+  w.layers = static_cast<int>(r.integer("layers", 4, 1, 10));
+  if (r.has("motion")) r.object("motion", true, [&](FieldReader& m) { w.motion = make_motion(m, c); });
+  c.walls.push_back(std::move(w));
+}
+
+void read_fluid_region(FieldReader& r, Case& c) {
+  FluidRegion f;
+  if (r.has("rectangle") == r.has("polygon")) {
+    r.fail("", "needs exactly one of \"rectangle\" or \"polygon\"");
+    r.raw("rectangle"), r.raw("polygon");
+  } else if (r.has("polygon")) {
+    f.polygon = r.points("polygon", 3);
+    if (f.polygon.size() >= 3 && !polygon_is_simple(f.polygon)) r.fail("polygon", "must not cross itself");
+  } else {
+    r.object("rectangle", true, [&](FieldReader& q) {
+      const Vec2 lo = q.point("min"), hi = q.point("max");
+      if (hi.x <= lo.x || hi.z <= lo.z) q.fail("max", "must be above and to the right of min");
+      f.polygon = rectangle(lo, hi);
+    });
+  }
+  c.fluid_regions.push_back(std::move(f));
+}
+
+void read_gauge(FieldReader& r, std::size_t i, Case& c) {
+  GaugeSpec g;
+  g.name = r.string("name", "gauge" + std::to_string(i));
+  g.kind = r.string("kind", "elevation", {"elevation", "point"}) == "point" ? GaugeKind::point : GaugeKind::elevation;
+  g.x = r.number("x", std::nullopt, -inf, inf);
+  if (g.kind == GaugeKind::point) g.z = r.number("z", std::nullopt, -inf, inf);
+  for (const auto& other : c.gauges)
+    if (other.name == g.name) r.fail("name", "\"" + g.name + "\" is used by another gauge");
+  c.gauges.push_back(g);
+}
+
+// Checks that need the whole case: sizes, the domain, gauges inside it.
+void check_consistency(FieldReader& r, Case& c) {
+  Vec2 lo{inf, inf}, hi{-inf, -inf};
+  auto grow = [&](Vec2 p) {
+    lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+  };
+  double fluid_area = 0;
+  for (const auto& f : c.fluid_regions) {
+    for (auto p : f.polygon) grow(p);
+    fluid_area += std::abs(polygon_area(f.polygon));
+  }
+  for (const auto& w : c.walls)
+    for (auto p : w.points) grow(p);
+  if (!(lo.x < hi.x) || c.dx <= 0) return;
+  if (fluid_area / (c.dx * c.dx) > max_particles)
+    r.fail("dx", "gives about " + std::to_string(static_cast<long>(fluid_area / (c.dx * c.dx))) +
+                     " fluid particles; at most 5,000,000 are allowed: use a larger dx");
+  if (fluid_area > 0 && fluid_area / (c.dx * c.dx) < 4)
+    r.fail("dx", "is too coarse for the fluid regions (fewer than 4 particles)");
+  const double margin = 8 * c.dx;
+  if (!c.domain_min) c.domain_min = lo - Vec2{margin, margin};
+  if (!c.domain_max) c.domain_max = hi + Vec2{margin, margin + 0.5 * (hi.z - lo.z)};
+  if (c.domain_max->x <= c.domain_min->x || c.domain_max->z <= c.domain_min->z)
+    r.fail("domain", "max must be above and to the right of min");
+  for (std::size_t i = 0; i < c.gauges.size(); ++i) {
+    const auto& g = c.gauges[i];
+    const std::string field = "gauges/" + std::to_string(i) + "/x";
+    if (g.x < lo.x || g.x > hi.x)
+      r.fail(field, "is " + std::to_string(g.x) + ", outside the tank [" + std::to_string(lo.x) + ", " +
+                        std::to_string(hi.x) + "]");
+    if (g.kind == GaugeKind::point && (g.z < lo.z || g.z > hi.z))
+      r.fail("gauges/" + std::to_string(i) + "/z", "is outside the tank [" + std::to_string(lo.z) + ", " +
+                                                       std::to_string(hi.z) + "]");
+  }
+  if (c.output_interval > c.end_time) r.fail("output_interval", "must not exceed end_time");
+}
+
+}  // namespace
+
+void register_case_section(const std::string& key, CaseSection section) {
+  std::lock_guard lock(sections_mutex());
+  for (auto& [k, s] : sections())
+    if (k == key) {
+      s = std::move(section);
+      return;
+    }
+  sections().emplace_back(key, std::move(section));
+}
+
+Case parse_case(const nlohmann::json& j) {
+  std::vector<FieldError> errors;
+  Case c;
+  c.canonical = nlohmann::json::object();
+  FieldReader r(j, "", errors, &c.canonical);
+  if (!j.is_object()) throw CaseError(errors);
+
+  c.name = r.string("name", "case");
+  c.dx = r.number("dx", std::nullopt, 1e-4, 10.0);
+  c.end_time = r.number("end_time", std::nullopt, 1e-6, 1e5);
+  c.output_interval = r.number("output_interval", c.end_time / 50, 1e-6, 1e5);
+  c.sample_interval = r.number("sample_interval", std::min(0.01, c.output_interval), 1e-6, 1e5);
+  c.write_snapshots = r.boolean("write_snapshots", true);
+  c.gravity = {0, -r.number("gravity", 9.81, 0.0, 100.0)};
+  r.object("fluid", false, [&](FieldReader& f) {
+    c.fluid.rho0 = f.number("rho0", 1000.0, 1.0, 1e5);
+    c.fluid.nu = f.number("nu", 1e-6, 0.0, 1.0);
+    c.fluid.gamma = f.number("gamma", 7.0, 1.0, 10.0);
+  });
+  r.object("numerics", false, [&](FieldReader& n) { read_numerics(n, c.numerics); });
+  r.array("fluid_regions", true, [&](FieldReader& f, std::size_t) { read_fluid_region(f, c); });
+  if (r.has("tank")) {
+    r.object("tank", true, [&](FieldReader& t) {
+      const double length = t.number("length", std::nullopt, 1e-3, 1e5);
+      const double height = t.number("height", std::nullopt, 1e-3, 1e5);
+      WallSpec w;
+      w.name = "tank";
+      w.points = {{0, height}, {0, 0}, {length, 0}, {length, height}};
+      w.layers = static_cast<int>(t.integer("layers", 4, 1, 10));
+      c.walls.push_back(w);
+    });
+  }
+  r.array("walls", !r.has("tank"), [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
+  r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
+  if (r.has("domain"))
+    r.object("domain", true, [&](FieldReader& d) {
+      c.domain_min = d.point("min");
+      c.domain_max = d.point("max");
+    });
+  if (c.fluid_regions.empty() && !r.has("fluid_regions")) {
+  }
+
+  std::vector<std::pair<std::string, CaseSection>> extra;
+  {
+    std::lock_guard lock(sections_mutex());
+    extra = sections();
+  }
+  for (auto& [key, section] : extra)
+    if (r.has(key)) r.object(key, true, [&](FieldReader& s) { section(s, c); });
+  r.finish();
+  if (errors.empty()) check_consistency(r, c);
+  if (!errors.empty()) throw CaseError(errors);
+  return c;
+}
+
+Case load_case_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(std::vector<FieldError>{{"", "cannot open case file " + path}});
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::parse_error& e) {
+    throw CaseError(std::vector<FieldError>{{"", path + " is not valid JSON: " + e.what()}});
+  }
+  return parse_case(j);
+}
+
+nlohmann::json round_numbers(const nlohmann::json& j, int digits) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (v == 0 || !std::isfinite(v)) return v;
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    return std::stod(os.str());
+  }
+  if (j.is_array()) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& e : j) out.push_back(round_numbers(e, digits));
+    return out;
+  }
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [k, v] : j.items()) out[k] = round_numbers(v, digits);
+    return out;
+  }
+  return j;
+}
+
+std::string canonical_hash(const nlohmann::json& canonical) {
+  // nlohmann::json objects are std::map-backed: dump() sorts keys.
+  return sha256_hex(round_numbers(canonical).dump());
+}
+
+double speed_of_sound(const Case& c) {
+  if (c.numerics.c0) return *c.numerics.c0;
+  if (c.max_group_velocity > 0) return 25 * c.max_group_velocity;
+  double column = 0;
+  for (const auto& f : c.fluid_regions) {
+    double lo = inf, hi = -inf;
+    for (auto p : f.polygon) lo = std::min(lo, p.z), hi = std::max(hi, p.z);
+    column = std::max(column, hi - lo);
+  }
+  return 10 * std::sqrt(std::abs(c.gravity.z) * column);
+}
+
+}  // namespace wecopt

@@ -1,0 +1,88 @@
+// SPH interpolation at arbitrary points for gauges and monitors, and the
+// particle vorticity for snapshots.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "wecopt/solver/simulation.hpp"
+
+namespace wecopt {
+
+void Simulation::for_each_fluid_near(Vec2 r, const std::function<void(std::size_t, Vec2, double)>& f) const {
+  const real support2 = kernel_.support() * kernel_.support();
+  search_.for_each_candidate(r, [&](std::uint32_t j) {
+    if (p_.kind[j] != ParticleKind::fluid) return;
+    const Vec2 d{r.x - p_.x[j], r.z - p_.z[j]};
+    const real r2 = norm2(d);
+    if (r2 < support2) f(j, d, kernel_.value(std::sqrt(r2)));
+  });
+}
+
+PointSample Simulation::sample_point(Vec2 r) const {
+  PointSample s;
+  real sum = 0;
+  for_each_fluid_near(r, [&](std::size_t j, Vec2, double wij) {
+    const real vw = p_.vol[j] * wij;
+    sum += vw;
+    s.velocity += Vec2{p_.u[j], p_.w[j]} * vw;
+    s.pressure += p_.p[j] * vw;
+    s.density += p_.rho[j] * vw;
+  });
+  s.kernel_sum = sum;
+  if (sum > 0) {
+    s.velocity = s.velocity / sum;
+    s.pressure /= sum;
+    s.density /= sum;
+  }
+  return s;
+}
+
+// The highest point of the column at x where the kernel sum of the fluid
+// reaches 0.5: a level set of the fluid indicator, insensitive to a single
+// particle thrown above the surface.
+double Simulation::surface_elevation(double x) const {
+  const real support = kernel_.support();
+  real top = -std::numeric_limits<real>::infinity(), bottom = std::numeric_limits<real>::infinity();
+  const std::size_t n = p_.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    if (p_.kind[j] != ParticleKind::fluid || std::abs(p_.x[j] - x) >= support) continue;
+    top = std::max(top, p_.z[j]);
+    bottom = std::min(bottom, p_.z[j]);
+  }
+  if (!(top > bottom - 1)) return std::numeric_limits<double>::quiet_NaN();
+  const real dz = 0.25 * case_.dx;
+  real z = top + support, prev_sum = 0;
+  auto level = [&](real zz) { return sample_point({x, zz}).kernel_sum; };
+  for (; z >= bottom; z -= dz) {
+    const real s = level(z);
+    if (s >= 0.5) {
+      const real t = (s - 0.5) / std::max<real>(s - prev_sum, 1e-12);
+      return z + t * dz;
+    }
+    prev_sum = s;
+  }
+  return bottom;
+}
+
+// omega_i = sum_j V_j (B_i grad_i W_ij) x (u_j - u_i): the curl, positive
+// counter-clockwise (the physics notes' order of the cross product flips the
+// sign; the chamber figure uses |omega|, which is the same either way).
+double Simulation::vorticity(std::size_t i) const {
+  if (p_.kind[i] != ParticleKind::fluid) return 0;
+  const real support2 = kernel_.support() * kernel_.support();
+  const real xi = p_.x[i], zi = p_.z[i];
+  const std::uint32_t* nb = search_.list(i);
+  real omega = 0;
+  for (std::uint32_t a = 0; a < search_.count(i); ++a) {
+    const std::uint32_t j = nb[a];
+    const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
+    if (r2 >= support2 || r2 == 0) continue;
+    const real r = std::sqrt(r2);
+    const real f = kernel_.derivative(r) / r;
+    const real gx = (p_.b11[i] * dx + p_.b12[i] * dz) * f, gz = (p_.b21[i] * dx + p_.b22[i] * dz) * f;
+    omega += p_.vol[j] * cross({gx, gz}, {p_.u[j] - p_.u[i], p_.w[j] - p_.w[i]});
+  }
+  return omega;
+}
+
+}  // namespace wecopt

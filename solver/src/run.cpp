@@ -1,0 +1,227 @@
+#include "wecopt/solver/run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "wecopt/solver/error.hpp"
+#include "wecopt/solver/gauges.hpp"
+#include "wecopt/solver/results_file.hpp"
+#include "wecopt/solver/simulation.hpp"
+
+#ifndef WECOPT_SOLVER_VERSION
+#define WECOPT_SOLVER_VERSION "dev"
+#endif
+
+namespace wecopt {
+
+const char* solver_version() { return WECOPT_SOLVER_VERSION; }
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Schedule {
+  double next_sample = 0, next_output = 0;
+  int snapshots = 0;
+};
+
+struct RunState {
+  const Case& c;
+  Simulation& sim;
+  std::vector<std::shared_ptr<Monitor>>& monitors;
+  ResultsWriter& writer;
+  Schedule& schedule;
+  fs::path dir;
+};
+
+void write_checkpoint(const RunState& s) {
+  const fs::path path = s.dir / "checkpoint.bin", tmp = s.dir / "checkpoint.bin.tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    nlohmann::json meta = {{"next_sample", s.schedule.next_sample},
+                           {"next_output", s.schedule.next_output},
+                           {"snapshots", s.schedule.snapshots},
+                           {"case_hash", canonical_hash(s.c.canonical)},
+                           {"monitors", nlohmann::json::object()}};
+    for (const auto& m : s.monitors) {
+      nlohmann::json series = nlohmann::json::array();
+      for (const auto& x : m->series()) series.push_back({{"name", x.name}, {"unit", x.unit}, {"values", x.values}});
+      meta["monitors"][m->name()] = {{"state", m->save()}, {"series", series}};
+    }
+    const std::string text = meta.dump();
+    const std::uint64_t size = text.size();
+    out.write(reinterpret_cast<const char*>(&size), sizeof size);
+    out.write(text.data(), static_cast<std::streamsize>(size));
+    s.sim.save_state(out);
+    if (!out) throw std::runtime_error("cannot write checkpoint " + tmp.string());
+  }
+  fs::rename(tmp, path);  // atomic: a crash leaves the previous checkpoint whole
+}
+
+bool read_checkpoint(const Case& c, Simulation& sim, std::vector<std::shared_ptr<Monitor>>& monitors,
+                     Schedule& schedule, const fs::path& dir) {
+  const fs::path path = dir / "checkpoint.bin";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::uint64_t size = 0;
+  in.read(reinterpret_cast<char*>(&size), sizeof size);
+  std::string text(size, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  const auto meta = nlohmann::json::parse(text);
+  if (meta.at("case_hash") != canonical_hash(c.canonical)) return false;  // another case's leftovers
+  sim.load_state(in);
+  schedule.next_sample = meta.at("next_sample");
+  schedule.next_output = meta.at("next_output");
+  schedule.snapshots = meta.at("snapshots");
+  for (auto& m : monitors) {
+    if (!meta["monitors"].contains(m->name())) continue;
+    const auto& saved = meta["monitors"][m->name()];
+    m->restore(saved.at("state"));
+    std::vector<Series> series;
+    for (const auto& x : saved.at("series")) series.push_back({x.at("name"), x.at("unit"), x.at("values")});
+    m->restore_series(series);
+  }
+  return true;
+}
+
+void sample_and_output(RunState& s) {
+  const double t = s.sim.time(), eps = 1e-9;
+  if (t + eps >= s.schedule.next_sample) {
+    for (auto& m : s.monitors) m->sample(s.sim);
+    while (s.schedule.next_sample <= t + eps) s.schedule.next_sample += s.c.sample_interval;
+  }
+  if (t + eps >= s.schedule.next_output) {
+    if (s.c.write_snapshots) s.writer.write_snapshot(s.schedule.snapshots++, s.sim);
+    s.writer.write_series(s.monitors);
+    s.writer.flush();
+    while (s.schedule.next_output <= t + eps) s.schedule.next_output += s.c.output_interval;
+  }
+}
+
+nlohmann::json summarise(const RunState& s, double wall, long steps_this_run, int threads, const std::string& status) {
+  const auto& p = s.sim.particles();
+  nlohmann::json passes = nlohmann::json::object();
+  const auto values = s.sim.pass_times().values();
+  for (std::size_t k = 0; k < values.size(); ++k) passes[PassTimes::names[k]] = values[k];
+  nlohmann::json figures = nlohmann::json::object();
+  for (const auto& m : s.monitors) figures[m->name()] = m->figures();
+  const double particle_steps = static_cast<double>(p.size()) * steps_this_run;
+  return {{"case", s.c.name},
+          {"case_hash", canonical_hash(s.c.canonical)},
+          {"solver_version", solver_version()},
+          {"status", status},
+          {"particles",
+           {{"total", p.size()},
+            {"fluid", s.sim.fluid_count()},
+            {"wall", p.count(ParticleKind::wall)},
+            {"lost", s.sim.lost_count()}}},
+          {"steps", s.sim.steps()},
+          {"simulated_time", s.sim.time()},
+          {"end_time", s.c.end_time},
+          {"wall_seconds", wall},
+          {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
+          {"threads", threads},
+          {"c0", s.sim.speed_of_sound()},
+          {"smoothing_length", s.sim.smoothing_length()},
+          {"bytes_per_particle", s.sim.bytes_per_particle()},
+          {"neighbour_rebuilds", s.sim.neighbours().rebuilds()},
+          {"pass_seconds", passes},
+          {"snapshots", s.schedule.snapshots},
+          {"figures", figures}};
+}
+
+void write_json(const fs::path& path, const nlohmann::json& j) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream o(tmp);
+    o << j.dump(2) << "\n";
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+nlohmann::json run_case(const Case& c, const RunOptions& o) {
+  const fs::path dir = o.out_dir.empty() ? fs::path(".") : fs::path(o.out_dir);
+  fs::create_directories(dir);
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const int threads = omp_get_max_threads();
+
+  Simulation sim(c);
+  std::vector<std::shared_ptr<Monitor>> monitors;
+  for (const auto& g : c.gauges) monitors.push_back(make_gauge(g));
+  for (const auto& make : c.monitors) monitors.push_back(make(c));
+
+  // The checkpoint decides how many snapshots stay valid: read it first.
+  Schedule schedule;
+  const bool resumed = o.resume && fs::exists(dir / "checkpoint.bin") && fs::exists(dir / "results.h5") &&
+                       read_checkpoint(c, sim, monitors, schedule, dir);
+  ResultsWriter writer_file((dir / "results.h5").string(), resumed, resumed ? schedule.snapshots : 0);
+  ResultsWriter* writer = &writer_file;
+  if (!resumed) writer->write_metadata(c.canonical, solver_version());
+  RunState s{c, sim, monitors, *writer, schedule, dir};
+  for (auto& m : monitors) m->start(sim);
+  if (!resumed) sample_and_output(s);
+
+  const auto t0 = Clock::now();
+  auto last_progress = t0, last_checkpoint = t0;
+  const long first_step = sim.steps();
+  auto elapsed = [&](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
+  auto progress = [&] {
+    if (!o.on_progress) return;
+    Progress pr;
+    pr.time = sim.time(), pr.end_time = c.end_time, pr.step = sim.steps();
+    pr.wall_seconds = elapsed(t0);
+    pr.steps_per_second = pr.wall_seconds > 0 ? (sim.steps() - first_step) / pr.wall_seconds : 0;
+    const double rate = pr.wall_seconds > 0 ? (sim.time() - 0) / pr.wall_seconds : 0;
+    pr.eta_seconds = rate > 0 ? (c.end_time - sim.time()) / rate : 0;
+    o.on_progress(pr);
+  };
+
+  try {
+    while (sim.time() < c.end_time - 1e-12 && (o.max_steps < 0 || sim.steps() - first_step < o.max_steps)) {
+      if (o.cancel && o.cancel->load()) {
+        write_checkpoint(s);
+        writer->write_series(monitors);
+        writer->flush();
+        write_json(dir / "summary.json", summarise(s, elapsed(t0), sim.steps() - first_step, threads, "cancelled"));
+        throw Cancelled();
+      }
+      sim.advance();
+      sample_and_output(s);
+      if (elapsed(last_progress) >= o.progress_interval) {
+        progress();
+        last_progress = Clock::now();
+      }
+      if (o.checkpoint_interval > 0 && elapsed(last_checkpoint) >= o.checkpoint_interval) {
+        write_checkpoint(s);
+        last_checkpoint = Clock::now();
+      }
+    }
+  } catch (const SimulationError& e) {
+    writer->write_series(monitors);
+    writer->flush();
+    auto summary = summarise(s, elapsed(t0), sim.steps() - first_step, threads, "failed");
+    summary["error"] = e.what();
+    write_json(dir / "summary.json", summary);
+    throw;
+  }
+  progress();
+  writer->write_series(monitors);
+  writer->flush();
+  const bool complete = sim.time() >= c.end_time - 1e-12;
+  auto summary = summarise(s, elapsed(t0), sim.steps() - first_step, threads, complete ? "succeeded" : "stopped");
+  summary["resumed"] = resumed;
+  write_json(dir / "summary.json", summary);
+  std::error_code ec;
+  if (complete) fs::remove(dir / "checkpoint.bin", ec);
+  return summary;
+}
+
+}  // namespace wecopt

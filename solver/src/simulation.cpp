@@ -1,0 +1,266 @@
+#include "wecopt/solver/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <sstream>
+#include <unordered_set>
+
+#include "wecopt/solver/error.hpp"
+#include "wecopt/solver/geometry.hpp"
+
+namespace wecopt {
+
+namespace {
+class Stopwatch {
+ public:
+  explicit Stopwatch(double& sink) : sink_(sink), t0_(omp_get_wtime()) {}
+  ~Stopwatch() { sink_ += omp_get_wtime() - t0_; }
+
+ private:
+  double& sink_;
+  double t0_;
+};
+}  // namespace
+
+Simulation::Simulation(const Case& c)
+    : case_(c),
+      kernel_(c.smoothing_length()),
+      eos_(c.fluid.rho0, wecopt::speed_of_sound(c), c.fluid.gamma),
+      mass_(c.particle_mass()) {
+  build_particles();
+  search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
+                    case_.numerics.neighbour_skin * kernel_.support());
+  search_.rebuild(p_);
+  place_walls(0);
+  evaluate();
+}
+
+void Simulation::build_particles() {
+  const real dx = case_.dx;
+  for (std::size_t w = 0; w < case_.walls.size(); ++w)
+    for (Vec2 r : wall_lattice(case_.walls[w], dx)) p_.add(ParticleKind::wall, static_cast<int>(w), r, eos_.rho0);
+  // Fluid starts hydrostatic: each region's free surface is its top.
+  // Overlapping regions share lattice points: each point is filled once.
+  std::unordered_set<long long> filled;
+  auto key = [dx](Vec2 r) {
+    return static_cast<long long>(std::lround(r.x / dx - 0.5)) * 4294967296LL + std::lround(r.z / dx - 0.5);
+  };
+  for (const auto& region : case_.fluid_regions) {
+    real top = region.polygon.front().z;
+    for (auto q : region.polygon) top = std::max(top, q.z);
+    for (Vec2 r : fluid_lattice(region, case_.walls, dx)) {
+      if (!filled.insert(key(r)).second) continue;
+      const real p_hydro = eos_.rho0 * std::abs(case_.gravity.z) * (top - r.z);
+      p_.add(ParticleKind::fluid, -1, r, eos_.density(p_hydro));
+    }
+  }
+  n_fluid_ = p_.count(ParticleKind::fluid);
+  if (n_fluid_ == 0) throw CaseError(std::vector<FieldError>{{"/fluid_regions", "contain no fluid particle clear of the walls at this dx"}});
+  const std::size_t n = p_.size();
+  scratch_a_.resize(n);
+  scratch_b_.resize(n);
+  scratch_c_.resize(n);
+}
+
+void Simulation::place_walls(double t) {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::wall) continue;
+    const auto& motion = case_.walls[p_.group[i]].motion;
+    if (!motion) continue;
+    const Vec2 r0{p_.x0[i], p_.z0[i]};
+    const Vec2 r = motion->position(r0, t), v = motion->velocity(r0, t), a = motion->acceleration(r0, t);
+    p_.x[i] = r.x, p_.z[i] = r.z, p_.u[i] = v.x, p_.w[i] = v.z, p_.ax[i] = a.x, p_.az[i] = a.z;
+  }
+}
+
+void Simulation::evaluate() {
+  { Stopwatch s(times_.state); equation_of_state_pass(); }
+  { Stopwatch s(times_.volume); volume_pass(); }
+  { Stopwatch s(times_.correction); correction_pass(); }
+  { Stopwatch s(times_.rates); rates_pass(); }
+}
+
+void Simulation::equation_of_state_pass() {
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == ParticleKind::fluid) p_.p[i] = eos_.pressure(p_.rho[i]);
+}
+
+double Simulation::next_dt() const {
+  const real h = kernel_.h();
+  double dt = case_.numerics.cfl * h / (eos_.c0 + case_.wave_celerity);  // (2.14)
+  if (max_accel_ > 0) dt = std::min(dt, case_.numerics.force_cfl * std::sqrt(h / max_accel_));
+  if (case_.fluid.nu > 0) dt = std::min(dt, 0.125 * h * h / case_.fluid.nu);
+  return dt;
+}
+
+void Simulation::advance() {
+  {
+    Stopwatch s(times_.search);
+    if (search_.needs_rebuild(p_)) {
+      search_.rebuild(p_);
+      evaluate();  // rates belong to particle indices: recompute after the sort
+    }
+  }
+  dt_ = next_dt();
+  if (step_ == 0) dt_first_ = dt_;
+  if (dt_ < 1e-4 * dt_first_)
+    throw SimulationError(step_, time_, "time step collapsed to " + std::to_string(dt_) + " s (accelerations blew up)");
+  const std::size_t n = p_.size();
+  const real half = 0.5 * dt_;
+  {
+    Stopwatch s(times_.integrate);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {  // predictor
+      if (p_.kind[i] != ParticleKind::fluid) continue;
+      p_.x_n[i] = p_.x[i], p_.z_n[i] = p_.z[i], p_.u_n[i] = p_.u[i], p_.w_n[i] = p_.w[i], p_.rho_n[i] = p_.rho[i];
+      p_.x[i] += half * p_.u[i];
+      p_.z[i] += half * p_.w[i];
+      p_.u[i] += half * p_.ax[i];
+      p_.w[i] += half * p_.az[i];
+      p_.rho[i] += half * p_.drho[i];
+    }
+    place_walls(time_ + half);
+  }
+  evaluate();
+  {
+    Stopwatch s(times_.integrate);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {  // corrector, then phi^{n+1} = 2 phi^{n+1/2} - phi^n
+      if (p_.kind[i] != ParticleKind::fluid) continue;
+      const real u_half = p_.u_n[i] + half * p_.ax[i], w_half = p_.w_n[i] + half * p_.az[i];
+      p_.x[i] = p_.x_n[i] + dt_ * u_half;
+      p_.z[i] = p_.z_n[i] + dt_ * w_half;
+      p_.u[i] = 2 * u_half - p_.u_n[i];
+      p_.w[i] = 2 * w_half - p_.w_n[i];
+      p_.rho[i] = p_.rho_n[i] + dt_ * p_.drho[i];
+    }
+    time_ += dt_;
+    ++step_;
+    place_walls(time_);
+  }
+  const int every = case_.numerics.density_filter_interval;
+  if (every > 0 && step_ % every == 0) {
+    Stopwatch s(times_.filter);
+    density_filter_pass();
+  }
+  { Stopwatch s(times_.surface); surface_pass(); }
+  { Stopwatch s(times_.checks); mark_lost_and_check(); }
+  // Rates at the new state start the next step (and feed its time step).
+  evaluate();
+}
+
+void Simulation::mark_lost_and_check() {
+  const std::size_t n = p_.size();
+  const Vec2 lo = *case_.domain_min, hi = *case_.domain_max;
+  const real limit = case_.numerics.density_limit;
+  std::size_t bad_density = 0, newly_lost = 0;
+  long nan_at = -1;
+#pragma omp parallel for schedule(static) reduction(+ : bad_density, newly_lost) reduction(max : nan_at)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    if (!std::isfinite(p_.x[i] + p_.z[i] + p_.u[i] + p_.w[i] + p_.rho[i])) {
+      nan_at = std::max<long>(nan_at, p_.id[i]);
+      continue;
+    }
+    if (p_.x[i] < lo.x || p_.x[i] > hi.x || p_.z[i] < lo.z || p_.z[i] > hi.z) {
+      p_.kind[i] = ParticleKind::lost;
+      p_.u[i] = p_.w[i] = p_.ax[i] = p_.az[i] = p_.drho[i] = 0;
+      ++newly_lost;
+      continue;
+    }
+    if (std::abs(p_.rho[i] / eos_.rho0 - 1) > limit) ++bad_density;
+  }
+  n_lost_ += newly_lost;
+  n_fluid_ -= newly_lost;
+  if (nan_at >= 0)
+    throw SimulationError(step_, time_, "non-finite position, velocity or density (particle id " +
+                                            std::to_string(nan_at) + ")");
+  const std::size_t fluid_total = n_fluid_ + n_lost_;
+  if (n_lost_ > std::max<std::size_t>(10, fluid_total / 200))
+    throw SimulationError(step_, time_, std::to_string(n_lost_) + " fluid particles left the domain");
+  if (bad_density > std::max<std::size_t>(5, fluid_total / 100)) {
+    std::ostringstream os;
+    os << bad_density << " fluid particles have density outside rho0 (1 +/- " << limit
+       << "): c0 = " << eos_.c0 << " m/s is too low for this flow, or dx too coarse";
+    throw SimulationError(step_, time_, os.str());
+  }
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0;
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) reduction(+ : e)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == ParticleKind::fluid) e += 0.5 * mass_ * (p_.u[i] * p_.u[i] + p_.w[i] * p_.w[i]);
+  return e;
+}
+
+double Simulation::max_density_deviation() const {
+  double d = 0;
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) reduction(max : d)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == ParticleKind::fluid) d = std::max(d, std::abs(p_.rho[i] / eos_.rho0 - 1));
+  return d;
+}
+
+std::size_t Simulation::bytes_per_particle() const {
+  return p_.bytes_per_particle() + search_.bytes_per_particle() + 3 * sizeof(real);
+}
+
+namespace {
+constexpr std::uint64_t checkpoint_magic = 0x5745434f50543031ull;  // "WECOPT01"
+template <class T>
+void put(std::ostream& o, const T& v) { o.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
+template <class T>
+void get(std::istream& i, T& v) { i.read(reinterpret_cast<char*>(&v), sizeof(T)); }
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  put(o, static_cast<std::uint64_t>(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+template <class T>
+void get_vec(std::istream& i, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  get(i, n);
+  v.resize(n);
+  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+}  // namespace
+
+void Simulation::save_state(std::ostream& out) const {
+  put(out, checkpoint_magic);
+  put(out, time_), put(out, step_), put(out, dt_first_), put(out, n_fluid_), put(out, n_lost_);
+  for (auto* v : {&p_.x, &p_.z, &p_.u, &p_.w, &p_.rho, &p_.x0, &p_.z0}) put_vec(out, *v);
+  put_vec(out, p_.kind);
+  put_vec(out, p_.group);
+  put_vec(out, p_.id);
+}
+
+void Simulation::load_state(std::istream& in) {
+  std::uint64_t magic = 0;
+  get(in, magic);
+  if (magic != checkpoint_magic) throw std::runtime_error("not a wecopt checkpoint");
+  get(in, time_), get(in, step_), get(in, dt_first_), get(in, n_fluid_), get(in, n_lost_);
+  for (auto* v : {&p_.x, &p_.z, &p_.u, &p_.w, &p_.rho, &p_.x0, &p_.z0}) get_vec(in, *v);
+  get_vec(in, p_.kind);
+  get_vec(in, p_.group);
+  get_vec(in, p_.id);
+  if (!in) throw std::runtime_error("checkpoint is truncated");
+  const std::size_t n = p_.x.size();
+  p_.resize(n);
+  scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n);
+  search_.rebuild(p_);
+  place_walls(time_);
+  evaluate();
+}
+
+}  // namespace wecopt

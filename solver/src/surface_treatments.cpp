@@ -1,0 +1,92 @@
+// Density smoothing (2.11), and the free-surface treatments: VFS (2.12) on
+// free-surface particles, APD (2.13) on the others.
+#include <cmath>
+
+#include "wecopt/solver/simulation.hpp"
+
+namespace wecopt {
+
+// Shepard filter: rho_i <- sum_j rho_j W_ij / sum_j W_ij, self and wall
+// neighbours included (wall densities carry the hydrostatic extrapolation).
+void Simulation::density_filter_pass() {
+  const std::size_t n = p_.size();
+  const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
+  auto& filtered = scratch_a_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    const real xi = p_.x[i], zi = p_.z[i];
+    const std::uint32_t* nb = search_.list(i);
+    const std::uint32_t m = search_.count(i);
+    real sw = w0, srho = w0 * p_.rho[i];
+    for (std::uint32_t a = 0; a < m; ++a) {
+      const std::uint32_t j = nb[a];
+      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
+      if (r2 >= support2) continue;
+      const real wij = kernel_.value(std::sqrt(r2));
+      sw += wij;
+      srho += wij * p_.rho[j];
+    }
+    filtered[i] = srho / sw;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == ParticleKind::fluid) p_.rho[i] = filtered[i];
+}
+
+// delta u_i = sum_j (u_i - u_j) W_ij / sum_j W_ij (2.12). Free-surface
+// particles: u_i <- u_i - epsilon delta u_i. Others are shifted by APD,
+// delta r_i = beta sum_j r_ij / |r_ij|^3 r0^2 |delta u_i| dt (2.13), with r0
+// the mean neighbour distance. Both are computed from the state at the end
+// of the step and applied afterwards, so the order of particles is moot.
+void Simulation::surface_pass() {
+  const std::size_t n = p_.size();
+  const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
+  const real eps = case_.numerics.vfs_epsilon, beta = case_.numerics.apd_beta;
+  auto &sx = scratch_a_, &sz = scratch_b_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    const real xi = p_.x[i], zi = p_.z[i], ui = p_.u[i], wi = p_.w[i];
+    const std::uint32_t* nb = search_.list(i);
+    const std::uint32_t m = search_.count(i);
+    real sw = w0, su = 0, sv = 0, sum_r = 0, shx = 0, shz = 0;
+    std::uint32_t inside = 0;
+    for (std::uint32_t a = 0; a < m; ++a) {
+      const std::uint32_t j = nb[a];
+      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
+      if (r2 >= support2 || r2 == 0) continue;
+      const real r = std::sqrt(r2);
+      const real wij = kernel_.value(r);
+      sw += wij;
+      su += (ui - p_.u[j]) * wij;
+      sv += (wi - p_.w[j]) * wij;
+      sum_r += r;
+      const real inv_r3 = 1 / (r2 * r);
+      shx += dx * inv_r3, shz += dz * inv_r3;
+      ++inside;
+    }
+    p_.du[i] = su / sw;
+    p_.dw[i] = sv / sw;
+    sx[i] = sz[i] = 0;
+    if (!p_.free_surface[i] && inside > 0) {
+      const real r0 = sum_r / inside;
+      const real uv = std::sqrt(p_.du[i] * p_.du[i] + p_.dw[i] * p_.dw[i]);
+      const real scale = beta * r0 * r0 * uv * dt_;
+      sx[i] = scale * shx, sz[i] = scale * shz;
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    if (p_.free_surface[i]) {
+      p_.u[i] -= eps * p_.du[i];
+      p_.w[i] -= eps * p_.dw[i];
+    } else {
+      p_.x[i] += sx[i];
+      p_.z[i] += sz[i];
+    }
+  }
+}
+
+}  // namespace wecopt
