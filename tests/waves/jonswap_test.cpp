@@ -1,5 +1,7 @@
 #include "wecopt/waves/jonswap.hpp"
 
+#include "wecopt/waves/dispersion.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -61,6 +63,8 @@ TEST(Jonswap, DiscretisedSumMatchesTheIntegralOverTheBand) {
     EXPECT_NEAR(sum / spectral_moment(s, n, band, 200000), 1.0, 1e-4) << "m" << n;
   }
   EXPECT_NEAR(sea.variance() / spectral_moment(s, 0, band, 200000), 1.0, 1e-4);
+  // In finite depth the longest component is the fastest.
+  EXPECT_DOUBLE_EQ(sea.max_group_velocity(), group_velocity(sea.components.front().wave_number, 1.0));
 }
 
 TEST(Jonswap, ScalingToATargetHm0) {

@@ -1,5 +1,6 @@
 #include "wecopt/waves/irregular_sea.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -19,6 +20,12 @@ double IrregularSea::variance() const {
   double m0 = 0;
   for (const auto& c : components) m0 += c.amplitude * c.amplitude / 2;
   return m0;
+}
+
+double IrregularSea::max_group_velocity(double g) const {
+  double fastest = 0;
+  for (const auto& c : components) fastest = std::max(fastest, group_velocity(c.wave_number, depth, g));
+  return fastest;
 }
 
 std::vector<double> random_phases(std::uint64_t seed, int count) {

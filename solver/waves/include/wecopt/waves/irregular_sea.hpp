@@ -33,6 +33,9 @@ struct IrregularSea {
   double elevation(double x, double t) const;  // (2.17)
   // sum a_i^2 / 2: the zeroth moment m0 of the discretised spectrum.
   double variance() const;
+  // The fastest component's group velocity: what c0 = 25 max c_g (physics
+  // notes) needs.
+  double max_group_velocity(double g = standard_gravity) const;
 };
 
 // Splits `density` (m^2/Hz) over `band` into `count` equal intervals with
