@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "wecopt/waves/phase_alignment.hpp"
+#include "wecopt/waves/rmse.hpp"
 #include "wecopt/waves/stokes_second_order.hpp"
 
 using namespace wecopt::waves;
@@ -81,4 +83,20 @@ TEST(AnalyzeElevation, RefusesBadOptionsNamingTheField) {
   options.harmonic_count = 3;
   options.spin_up_end = 10;
   EXPECT_THROW(analyze_elevation(t, eta, options), std::invalid_argument);
+}
+
+TEST(PhaseAlignment, RecoversThePhaseOfAShiftedStokesRecord) {
+  // A record of the section 6.2.1 wave with phase 0.7 rad at x = 3.4 m:
+  // the matching phase is 0.7 within 1e-4 rad (Hann leakage of the second
+  // harmonic), and the aligned theory then has an RMSE below 1e-5 m.
+  const auto wave = RegularWave::from_period(0.16, 1.5, 1.1);
+  const StokesSecondOrder shifted(wave, 0.7);
+  UniformRecord r;
+  r.start_time = 12.0;
+  r.sample_interval = 0.02;
+  for (int i = 0; i < 1500; ++i) r.values.push_back(shifted.elevation(3.4, r.time(i)));
+  const double phase = matching_wave_phase(r, wave, 3.4);
+  EXPECT_NEAR(phase, 0.7, 1e-4);
+  const StokesSecondOrder aligned(wave, phase);
+  EXPECT_LT(rmse(r, [&](double t) { return aligned.elevation(3.4, t); }), 1e-5);
 }

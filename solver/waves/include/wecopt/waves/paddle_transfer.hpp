@@ -24,4 +24,11 @@ double flap_angle_amplitude(double height, double kd, double depth);
 double flap_component_amplitude(double height, double kd);
 double piston_component_amplitude(double height, double kd);
 
+// Linear wavemaker theory: a paddle at x = 0 moving as s sin(wt + e) sends
+// out the progressive wave (H/2) cos(kx - wt - e), whose surface velocity is
+// in phase with the paddle's velocity (the paddle's evanescent modes die out
+// within a few depths). So the regular paddles here, e = pi/2, make
+// (H/2) cos(kx - wt - pi/2) once the ramp is over.
+inline double generated_wave_phase(double paddle_phase) { return -paddle_phase; }
+
 }  // namespace wecopt::waves
