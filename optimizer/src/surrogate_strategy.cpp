@@ -1,0 +1,122 @@
+#include "surrogate_strategy.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "acquisition_search.hpp"
+#include "latin_hypercube.hpp"
+
+namespace wecopt::opt {
+
+SurrogateStrategy::SurrogateStrategy(const StudySpec& spec, Ledger& ledger, const SurrogateMethod& method)
+    : spec_(spec), ledger_(ledger), method_(method), space_(spec), rng_(method.seed),
+      model_(method.kernel, method.nugget) {
+  const auto design =
+      maximin_latin_hypercube(std::size_t(method.initial_points), space_.dimension(), method.seed);
+  for (const auto& u : design) {
+    auto x = space_.from_unit(space_.project_unit(u));
+    // Snapping can merge points or break a constraint; such points are dropped.
+    if (space_.feasible(x) && std::find(initial_.begin(), initial_.end(), x) == initial_.end())
+      initial_.push_back(std::move(x));
+  }
+}
+
+bool SurrogateStrategy::taken(const std::vector<double>& x) const {
+  const auto u = space_.to_unit(x);
+  auto near = [&](const std::vector<double>& y) {
+    const auto v = space_.to_unit(y);
+    double d2 = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) d2 += (u[i] - v[i]) * (u[i] - v[i]);
+    return d2 < 1e-12;
+  };
+  return std::any_of(evaluated_.begin(), evaluated_.end(), near) ||
+         std::any_of(failed_.begin(), failed_.end(), near) ||
+         std::any_of(in_flight_.begin(), in_flight_.end(), [&](const auto& p) { return near(p.second); });
+}
+
+std::optional<std::vector<double>> SurrogateStrategy::random_untaken() {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    std::vector<double> u(space_.dimension());
+    for (auto& v : u) v = uniform(rng_);
+    auto x = space_.from_unit(space_.project_unit(u));
+    if (space_.feasible(x) && !taken(x)) return x;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::vector<double>> SurrogateStrategy::propose() {
+  if (model_stale_) {
+    model_.fit(data_x_, data_y_, method_.seed + data_x_.size());
+    model_stale_ = false;
+  }
+  const double best = *std::min_element(data_y_.begin(), data_y_.end());
+  GaussianProcess believed = model_;
+  if (!in_flight_.empty()) {
+    auto x = data_x_;
+    auto y = data_y_;
+    for (const auto& [id, design] : in_flight_) {
+      const auto u = space_.to_unit(design);
+      x.push_back(u);
+      y.push_back(method_.heuristic == BatchHeuristic::kriging_believer ? model_.predict(u).mean : best);
+    }
+    believed.condition(x, y);
+  }
+  const double xi = method_.xi * model_.output_scale();
+  auto ei = [&](const std::vector<double>& u) {
+    const auto p = believed.predict(u);
+    return expected_improvement(p.mean, p.sd, best, xi);
+  };
+  for (const auto& c : search_acquisition(ei, space_, rng_)) {
+    auto x = space_.from_unit(c.u);
+    if (space_.feasible(x) && !taken(x)) return x;
+  }
+  return random_untaken();
+}
+
+std::vector<Point> SurrogateStrategy::ask(std::size_t max_points) {
+  std::vector<Point> out;
+  while (!exhausted() && out.size() < max_points && in_flight_.size() < std::size_t(method_.batch)) {
+    std::optional<std::vector<double>> x;
+    if (next_initial_ < initial_.size()) {
+      x = initial_[next_initial_++];
+      if (taken(*x)) continue;
+    } else if (data_x_.size() < 2) {
+      // Too few successes to fit a model: wait for the points in flight, or,
+      // when the whole design failed, keep exploring at random.
+      if (!in_flight_.empty()) break;
+      x = random_untaken();
+    } else {
+      x = propose();
+    }
+    if (!x) {
+      no_candidates_ = true;
+      break;
+    }
+    Point p = ledger_.issue(*x, 0);
+    ++issued_;
+    in_flight_.emplace_back(p.id, *x);
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+void SurrogateStrategy::told(const Evaluation& e) {
+  auto it = std::find_if(in_flight_.begin(), in_flight_.end(), [&](const auto& p) { return p.first == e.id; });
+  if (it == in_flight_.end()) return;
+  in_flight_.erase(it);
+  if (e.failed) {
+    failed_.push_back(e.x);
+    return;
+  }
+  evaluated_.push_back(e.x);
+  data_x_.push_back(space_.to_unit(e.x));
+  data_y_.push_back(ledger_.to_minimise(e.objective));
+  model_stale_ = true;
+}
+
+bool SurrogateStrategy::exhausted() const {
+  return cancelled_ || no_candidates_ || issued_ >= method_.max_evaluations;
+}
+
+}  // namespace wecopt::opt
