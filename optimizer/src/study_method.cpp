@@ -138,7 +138,7 @@ SurrogateMethod read_surrogate(SpecReader& r, const StudySpec& spec) {
                     ? BatchHeuristic::kriging_believer
                     : BatchHeuristic::constant_liar;
   m.nugget = r.number("nugget", 1e-6, 1e-12, 1.0);
-  m.xi = r.number("xi", 0.01, 0.0, 10.0);
+  m.xi = r.number("xi", 0.0, 0.0, 10.0);
   m.seed = std::uint64_t(r.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   return m;
 }

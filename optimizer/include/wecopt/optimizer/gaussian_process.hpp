@@ -50,7 +50,7 @@ class GaussianProcess {
   Kernel kernel_;
   double nugget_;
   GpHyperparameters theta_;
-  Eigen::MatrixXd x_;  // n x d
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> x_;  // n x d, a row per point
   Eigen::VectorXd z_;  // standardised outputs
   double y_mean_ = 0, y_scale_ = 1;
   Eigen::LLT<Eigen::MatrixXd> llt_;

@@ -100,7 +100,7 @@ struct SurrogateMethod {
   Kernel kernel = Kernel::matern52;
   BatchHeuristic heuristic = BatchHeuristic::kriging_believer;
   double nugget = 1e-6;         // lower bound of the noise variance (standardised units)
-  double xi = 0.01;             // exploration margin of expected improvement (standardised)
+  double xi = 0.0;              // exploration margin of expected improvement (standardised)
   std::uint64_t seed = 1;
 };
 
