@@ -26,6 +26,12 @@ std::string range_text(double lo, double hi) {
 StudyError::StudyError(std::vector<FieldError> errors)
     : std::runtime_error(format_errors(errors)), errors_(std::move(errors)) {}
 
+std::string number_text(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
 std::string join_alternatives(const std::vector<std::string>& names) {
   std::string out;
   for (std::size_t i = 0; i < names.size(); ++i) {

@@ -51,6 +51,9 @@ class SpecReader {
   std::set<std::string> read_;
 };
 
+// A number as a user wrote it: 3.3, not 3.300000.
+std::string number_text(double x);
+
 // "a, b or c", for messages that list what is allowed.
 std::string join_alternatives(const std::vector<std::string>& names);
 

@@ -24,21 +24,21 @@ std::vector<double> read_design(const nlohmann::json& j, const std::string& path
     const auto& v = spec.variables[i];
     const std::string field = path + "/" + v.name;
     if (!j.contains(v.name) || !j.at(v.name).is_number()) {
-      errors.push_back({field, "is required: a number in [" + std::to_string(v.min) + ", " + std::to_string(v.max) + "]"});
+      errors.push_back({field, "is required: a number in [" + number_text(v.min) + ", " + number_text(v.max) + "]"});
       continue;
     }
     x[i] = j.at(v.name).get<double>();
     const double tol = 1e-9 * std::max(1.0, std::abs(v.max - v.min));
     if (x[i] < v.min - tol || x[i] > v.max + tol)
-      errors.push_back({field, "is " + std::to_string(x[i]) + ", allowed range [" + std::to_string(v.min) + ", " +
-                                   std::to_string(v.max) + "]"});
+      errors.push_back({field, "is " + number_text(x[i]) + ", allowed range [" + number_text(v.min) + ", " +
+                                   number_text(v.max) + "]"});
     if (v.discrete() &&
         std::none_of(v.levels.begin(), v.levels.end(), [&](double l) { return std::abs(l - x[i]) <= tol; }))
-      errors.push_back({field, "is " + std::to_string(x[i]) + ", not one of the variable's levels"});
+      errors.push_back({field, "is " + number_text(x[i]) + ", not one of the variable's levels"});
     if (v.step) {
       const double k = (x[i] - v.min) / *v.step;
       if (std::abs(k - std::round(k)) > 1e-6)
-        errors.push_back({field, "is " + std::to_string(x[i]) + ", not on the lattice min + k * step"});
+        errors.push_back({field, "is " + number_text(x[i]) + ", not on the lattice min + k * step"});
     }
   }
   for (const auto& [name, value] : j.items()) {

@@ -43,7 +43,7 @@ SeaState read_sea_state(SpecReader& r) {
         w.f_min = band[0], w.f_max = band[1];
         if (!(band[0] > 0 && band[0] < w.fp && band[1] > w.fp))
           r.fail("band", "must be [f_min, f_max] in Hz with 0 < f_min < fp < f_max (fp = " +
-                             std::to_string(w.fp) + " Hz)");
+                             number_text(w.fp) + " Hz)");
       }
     } else {
       // Default band: where the JONSWAP density exceeds ~1% of its peak.
@@ -77,10 +77,10 @@ Variable read_variable(SpecReader& r, const DeviceVocabulary* device) {
   }
   v.min = r.number("min", std::nullopt, -kHuge, kHuge);
   v.max = r.number("max", std::nullopt, -kHuge, kHuge);
-  if (!(v.max > v.min)) r.fail("max", "must be greater than min (" + std::to_string(v.min) + ")");
+  if (!(v.max > v.min)) r.fail("max", "must be greater than min (" + number_text(v.min) + ")");
   v.step = r.optional_number("step", 1e-12, kHuge);
   if (v.step && v.max > v.min && *v.step > v.max - v.min)
-    r.fail("step", "must be in (0, max - min] = (0, " + std::to_string(v.max - v.min) + "]");
+    r.fail("step", "must be in (0, max - min] = (0, " + number_text(v.max - v.min) + "]");
   return v;
 }
 
