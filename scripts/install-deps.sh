@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev libsqlite3-dev
   libcpp-httplib-dev nlohmann-json3-dev libhdf5-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libssl-dev
 )
 if [ -n "${WECOPT_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$WECOPT_EXTRA_PACKAGES"

@@ -1,0 +1,112 @@
+#pragma once
+// The study store: every read and write of studies, cases, results and
+// artifacts. One writer connection behind a mutex (SQLite allows one writer
+// at a time anyway) and a few reader connections, which WAL lets run while
+// the writer writes. Every state change is one transaction.
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "wecopt/db/records.hpp"
+
+namespace wecopt::db {
+
+class Connection;
+
+// An Idempotency-Key reused for a different request body.
+class IdempotencyConflict : public std::runtime_error {
+ public:
+  IdempotencyConflict(std::int64_t study_id)
+      : std::runtime_error("this Idempotency-Key was used for a different study (id " +
+                           std::to_string(study_id) + ")"),
+        study_id(study_id) {}
+  std::int64_t study_id;
+};
+
+class Store {
+ public:
+  // Opens or creates the database and applies pending migrations.
+  // `solver_version` is the second half of every cache key.
+  Store(const std::string& path, std::string solver_version, int readers = 4);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  const std::string& solver_version() const { return solver_version_; }
+
+  // Studies. A submitted case whose hash and solver version match a
+  // succeeded case is stored as succeeded at once, with its results.
+  SubmitResult create_study(const NewStudy& study);
+  std::vector<std::int64_t> add_cases(std::int64_t study_id, const std::vector<NewCase>& cases);
+  std::optional<StudyRecord> study(std::int64_t id);
+  StudyPage list_studies(const StudyQuery& q);
+  // Marks the study cancelled and its queued cases cancelled; returns the
+  // running cases, which stop when their runs see the cancel flag.
+  std::optional<std::vector<std::int64_t>> cancel_study(std::int64_t id);
+  // Hides the study (and cancels it); files stay, since other studies'
+  // cached cases may point at them.
+  DeleteResult delete_study(std::int64_t id);
+
+  // Cases.
+  std::optional<CaseRecord> case_by_id(std::int64_t id);
+  CasePage list_cases(std::int64_t study_id, const CaseQuery& q);
+  StateCounts case_counts();
+
+  // The worker's side. claim_next_case answers queued cases from the
+  // cache where it can, skips cases identical to one already running, and
+  // returns the next one to run, marked running with one more attempt.
+  std::optional<CaseRecord> claim_next_case();
+  void record_progress(std::int64_t case_id, double sim_time);
+  void note_resume(std::int64_t case_id);
+  // Stores the outcome and answers queued duplicates from it.
+  void finish_case(std::int64_t case_id, const CaseOutcome& outcome);
+  // Back to queued while attempts remain and the error is worth a retry,
+  // else failed; the error is kept either way. Returns the new state.
+  CaseState fail_attempt(std::int64_t case_id, const std::string& error, bool retryable,
+                         int max_attempts);
+  void mark_cancelled(std::int64_t case_id);
+  // A run stopped by shutdown: queued again, the attempt not counted.
+  void requeue_interrupted(std::int64_t case_id);
+  // At start-up: cases left `running` by a server that died are queued
+  // again (their runs resume from checkpoints), or failed once they used
+  // up `max_attempts`, or cancelled when their study was.
+  Recovery recover_interrupted(int max_attempts);
+
+ private:
+  // A reader connection borrowed from the pool for one read.
+  class ReaderLease {
+   public:
+    ReaderLease(Store& s, std::unique_ptr<Connection> c);
+    ReaderLease(ReaderLease&& o) noexcept;
+    ~ReaderLease();
+    Connection& operator*() { return *conn_; }
+
+   private:
+    Store& store_;
+    std::unique_ptr<Connection> conn_;
+  };
+  ReaderLease reader();
+  std::int64_t next_stamp();  // inside a write transaction
+  void touch_study(std::int64_t study_id, std::int64_t stamp);
+  std::vector<std::int64_t> cancel_in_transaction(std::int64_t study_id, std::int64_t stamp);
+  std::int64_t insert_case(std::int64_t study_id, int position, const NewCase& c,
+                           double now, std::int64_t stamp);
+  bool answer_from_cache(std::int64_t case_id, const std::string& hash, std::int64_t stamp);
+  void answer_duplicates(std::int64_t source_id, std::int64_t stamp);
+
+  std::string solver_version_;
+  std::mutex write_mutex_;
+  std::unique_ptr<Connection> writer_;
+  std::mutex readers_mutex_;
+  std::condition_variable readers_cv_;
+  std::vector<std::unique_ptr<Connection>> idle_readers_;
+};
+
+double unix_now();
+
+}  // namespace wecopt::db

@@ -1,0 +1,177 @@
+// Studies: submission (with idempotency and the cache), listing, cancel, delete.
+#include <sstream>
+
+#include "rows.hpp"
+#include "wecopt/db/sqlite.hpp"
+#include "wecopt/db/store.hpp"
+
+namespace wecopt::db {
+
+std::int64_t Store::insert_case(std::int64_t study_id, int position, const NewCase& c, double now,
+                                std::int64_t stamp) {
+  Statement(*writer_,
+            "INSERT INTO cases (study_id, position, name, variables, case_json, case_hash, "
+            "solver_version, state, end_time, queued_at, updated_at) "
+            "VALUES (?, ?, ?, ?, ?, ?, ?, 'queued', ?, ?, ?)")
+      .bind(1, study_id)
+      .bind(2, position)
+      .bind(3, c.name)
+      .bind(4, c.variables.dump())
+      .bind(5, c.case_json.dump())
+      .bind(6, c.case_hash)
+      .bind(7, solver_version_)
+      .bind(8, c.end_time)
+      .bind(9, now)
+      .bind(10, stamp)
+      .run();
+  const std::int64_t id = writer_->last_insert_id();
+  answer_from_cache(id, c.case_hash, stamp);
+  return id;
+}
+
+SubmitResult Store::create_study(const NewStudy& study) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  if (study.idempotency_key) {
+    Statement s(*writer_, "SELECT id, request_hash FROM studies WHERE idempotency_key = ?");
+    s.bind(1, *study.idempotency_key);
+    if (s.step()) {
+      if (s.text(1) != study.request_hash) throw IdempotencyConflict(s.integer(0));
+      return {s.integer(0), true};
+    }
+  }
+  const double now = unix_now();
+  const std::int64_t stamp = next_stamp();
+  Statement(*writer_,
+            "INSERT INTO studies (name, kind, spec, idempotency_key, request_hash, created_at, "
+            "updated_at) VALUES (?, ?, ?, ?, ?, ?, ?)")
+      .bind(1, study.name)
+      .bind(2, study.kind)
+      .bind(3, study.spec.dump())
+      .bind(4, study.idempotency_key)
+      .bind(5, study.request_hash)
+      .bind(6, now)
+      .bind(7, stamp)
+      .run();
+  const std::int64_t id = writer_->last_insert_id();
+  for (std::size_t i = 0; i < study.cases.size(); ++i)
+    insert_case(id, static_cast<int>(i), study.cases[i], now, stamp);
+  t.commit();
+  return {id, false};
+}
+
+std::vector<std::int64_t> Store::add_cases(std::int64_t study_id,
+                                           const std::vector<NewCase>& cases) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement s(*writer_, "SELECT IFNULL(MAX(position) + 1, 0) FROM cases WHERE study_id = ?");
+  s.bind(1, study_id);
+  s.step();
+  const int first = static_cast<int>(s.integer(0));
+  const double now = unix_now();
+  const std::int64_t stamp = next_stamp();
+  std::vector<std::int64_t> ids;
+  for (std::size_t i = 0; i < cases.size(); ++i)
+    ids.push_back(insert_case(study_id, first + static_cast<int>(i), cases[i], now, stamp));
+  touch_study(study_id, stamp);
+  t.commit();
+  return ids;
+}
+
+std::optional<StudyRecord> Store::study(std::int64_t id) {
+  auto lease = reader();
+  Connection& c = *lease;
+  Statement s(c, std::string("WITH ") + rows::study_counts_cte + " SELECT " + rows::study_columns +
+                     " FROM study_rows WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return rows::read_study(s);
+}
+
+StudyPage Store::list_studies(const StudyQuery& q) {
+  auto lease = reader();
+  Connection& c = *lease;
+  Transaction t(c, Transaction::Mode::read);  // one snapshot for rows, total and cursor
+  std::string where = q.updated_after ? " WHERE updated_at > ?1" : " WHERE deleted_at IS NULL";
+  if (q.state) where += " AND state = ?2";
+  const std::string with = std::string("WITH ") + rows::study_counts_cte;
+  auto bind = [&](Statement& s) {
+    if (q.updated_after) s.bind(1, *q.updated_after);
+    if (q.state) s.bind(2, *q.state);
+  };
+  StudyPage page;
+  {
+    Statement s(c, with + " SELECT " + rows::study_columns + " FROM study_rows" + where +
+                       " ORDER BY id DESC LIMIT ?3 OFFSET ?4");
+    bind(s);
+    s.bind(3, q.page.limit).bind(4, q.page.offset);
+    while (s.step()) page.studies.push_back(rows::read_study(s));
+  }
+  {
+    Statement s(c, with + " SELECT COUNT(*) FROM study_rows" + where);
+    bind(s);
+    s.step();
+    page.total = s.integer(0);
+  }
+  Statement clock(c, "SELECT last_stamp FROM clock WHERE id = 1");
+  clock.step();
+  page.cursor = clock.integer(0);
+  return page;
+}
+
+std::vector<std::int64_t> Store::cancel_in_transaction(std::int64_t id, std::int64_t stamp) {
+  const double now = unix_now();
+  Statement(*writer_, "UPDATE studies SET cancelled_at = IFNULL(cancelled_at, ?) WHERE id = ?")
+      .bind(1, now)
+      .bind(2, id)
+      .run();
+  Statement(*writer_,
+            "UPDATE cases SET state = 'cancelled', finished_at = ?, updated_at = ? "
+            "WHERE study_id = ? AND state = 'queued'")
+      .bind(1, now)
+      .bind(2, stamp)
+      .bind(3, id)
+      .run();
+  std::vector<std::int64_t> running;
+  Statement r(*writer_, "SELECT id FROM cases WHERE study_id = ? AND state = 'running'");
+  r.bind(1, id);
+  while (r.step()) running.push_back(r.integer(0));
+  touch_study(id, stamp);
+  return running;
+}
+
+std::optional<std::vector<std::int64_t>> Store::cancel_study(std::int64_t id) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement find(*writer_, "SELECT deleted_at FROM studies WHERE id = ?");
+  find.bind(1, id);
+  if (!find.step() || !find.is_null(0)) return std::nullopt;
+  auto running = cancel_in_transaction(id, next_stamp());
+  t.commit();
+  return running;
+}
+
+DeleteResult Store::delete_study(std::int64_t id) {
+  DeleteResult result;
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement find(*writer_, "SELECT deleted_at FROM studies WHERE id = ?");
+  find.bind(1, id);
+  if (!find.step()) return result;
+  result.found = true;
+  if (!find.is_null(0)) {
+    result.already_deleted = true;
+    return result;
+  }
+  // Deleting cancels: queued cases never start, running ones are stopped.
+  const std::int64_t stamp = next_stamp();
+  result.running = cancel_in_transaction(id, stamp);
+  Statement(*writer_, "UPDATE studies SET deleted_at = ? WHERE id = ?")
+      .bind(1, unix_now())
+      .bind(2, id)
+      .run();
+  t.commit();
+  return result;
+}
+
+}  // namespace wecopt::db
