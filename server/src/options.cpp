@@ -1,0 +1,98 @@
+#include "wecopt/server/options.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <string_view>
+
+namespace wecopt::server {
+namespace {
+
+long integer_option(std::string_view name, const std::string& value, long lo, long hi) {
+  char* end = nullptr;
+  const long v = std::strtol(value.c_str(), &end, 10);
+  if (value.empty() || *end != '\0' || v < lo || v > hi)
+    throw UsageError(std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + value + "'");
+  return v;
+}
+
+double number_option(std::string_view name, const std::string& value, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !(v >= lo && v <= hi))
+    throw UsageError(std::string(name) + " must be a number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "], got '" + value + "'");
+  return v;
+}
+
+}  // namespace
+
+const char* serve_usage() {
+  return R"(usage: wecopt serve [options]
+
+Runs the study service: the REST API under /api/v1, the web page from
+web/, and a pool of workers that run the submitted cases.
+
+  --db FILE              SQLite store (default wecopt.db)
+  --data DIR             case output folders (default ./wecopt-data)
+  --host H               address to bind (default 127.0.0.1); any other than
+                         a loopback address needs --token
+  --port P               port, 0 for any free one (default 8080)
+  --workers N            cases run at once (default: cores / threads per case)
+  --threads-per-case T   solver threads of each case (default: cores / workers,
+                         at most 4)
+  --token T              bearer token every request must carry; also read
+                         from the WECOPT_TOKEN environment variable
+  --web DIR              static files to serve at / (default: web/)
+  --checkpoint-interval S  wall seconds between checkpoints (default 300)
+  --max-attempts N       retry budget of a case (default 3)
+  --help                 this text
+)";
+}
+
+std::optional<ServiceOptions> parse_serve_options(int argc, char** argv) {
+  ServiceOptions o;
+  if (const char* t = std::getenv("WECOPT_TOKEN"); t && *t) o.token = t;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::cout << serve_usage();
+      return std::nullopt;
+    }
+    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "' (see --help)");
+    if (i + 1 >= argc) throw UsageError(a + " needs a value (see --help)");
+    const std::string v = argv[++i];
+    if (a == "--db") o.db_path = v;
+    else if (a == "--data") o.data_dir = v;
+    else if (a == "--web") o.web_dir = v;
+    else if (a == "--host") o.host = v;
+    else if (a == "--port") o.port = static_cast<int>(integer_option(a, v, 0, 65535));
+    else if (a == "--workers") o.workers = static_cast<int>(integer_option(a, v, 1, 1024));
+    else if (a == "--threads-per-case")
+      o.threads_per_case = static_cast<int>(integer_option(a, v, 1, 1024));
+    else if (a == "--token") o.token = v;
+    else if (a == "--checkpoint-interval") o.checkpoint_interval = number_option(a, v, 0.1, 86400);
+    else if (a == "--max-attempts") o.max_attempts = static_cast<int>(integer_option(a, v, 1, 100));
+    else throw UsageError("unknown option '" + a + "' (see --help)");
+  }
+  if (o.token && o.token->size() < 16)
+    throw UsageError("--token must be at least 16 characters long");
+  if (!is_loopback_host(o.host) && !o.token)
+    throw UsageError("--host " + o.host +
+                     " is not a loopback address: set a bearer token with --token or WECOPT_TOKEN");
+  return o;
+}
+
+bool is_loopback_host(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+void size_worker_pool(ServiceOptions& o, unsigned cores) {
+  const int n = static_cast<int>(std::max(1u, cores));
+  if (o.workers <= 0 && o.threads_per_case <= 0) o.threads_per_case = std::min(4, n);
+  if (o.workers <= 0) o.workers = std::max(1, n / o.threads_per_case);
+  if (o.threads_per_case <= 0) o.threads_per_case = std::clamp(n / o.workers, 1, 4);
+}
+
+}  // namespace wecopt::server

@@ -1,0 +1,48 @@
+#include <csignal>
+#include <iostream>
+
+#include "wecopt/server/serve.hpp"
+#include "wecopt/server/service.hpp"
+
+namespace wecopt::server {
+
+int serve_main(int argc, char** argv) {
+  std::optional<ServiceOptions> options;
+  try {
+    options = parse_serve_options(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "wecopt serve: " << e.what() << "\n";
+    return 2;
+  }
+  if (!options) return 0;  // --help
+
+  // Every thread started from here on inherits the blocked signals; this
+  // thread alone receives them, through sigwait, and shuts down in order.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+
+  try {
+    Service service(*options);
+    const int port = service.start();
+    const auto& o = service.options();
+    std::cout << "wecopt serve: listening on http://" << o.host << ":" << port << " ("
+              << o.workers << " workers x " << o.threads_per_case << " threads, db " << o.db_path
+              << ", data " << o.data_dir << ")" << std::endl;
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    std::cout << "wecopt serve: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
+              << ": stopping; running cases checkpoint and go back to the queue" << std::endl;
+    service.stop();
+    std::cout << "wecopt serve: stopped" << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "wecopt serve: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace wecopt::server

@@ -1,0 +1,117 @@
+#include "wecopt/server/service.hpp"
+
+#include <httplib.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "wecopt/db/store.hpp"
+#include "wecopt/server/api.hpp"
+#include "wecopt/server/http_io.hpp"
+#include "wecopt/server/worker_pool.hpp"
+#include "wecopt/solver/run.hpp"
+
+#ifndef WECOPT_DEFAULT_WEB_DIR
+#define WECOPT_DEFAULT_WEB_DIR "web"
+#endif
+
+namespace wecopt::server {
+
+namespace fs = std::filesystem;
+
+Service::Service(ServiceOptions options) : options_(std::move(options)) {
+  size_worker_pool(options_, std::thread::hardware_concurrency());
+  if (options_.web_dir.empty()) options_.web_dir = WECOPT_DEFAULT_WEB_DIR;
+}
+
+Service::~Service() { stop(); }
+
+int Service::start() {
+  fs::create_directories(options_.data_dir);
+  if (const auto parent = fs::path(options_.db_path).parent_path(); !parent.empty())
+    fs::create_directories(parent);
+  store_ = std::make_unique<db::Store>(options_.db_path, solver_version());
+  const db::Recovery r = store_->recover_interrupted(options_.max_attempts);
+  if (r.requeued + r.failed + r.cancelled > 0)
+    std::cerr << "wecopt serve: found " << r.requeued + r.failed + r.cancelled
+              << " case(s) left running: " << r.requeued << " queued again to resume, " << r.failed
+              << " failed (retry budget spent), " << r.cancelled << " cancelled\n";
+
+  PoolOptions p;
+  p.workers = options_.workers;
+  p.threads_per_case = options_.threads_per_case;
+  p.data_dir = fs::absolute(options_.data_dir);
+  p.checkpoint_interval = options_.checkpoint_interval;
+  p.max_attempts = options_.max_attempts;
+  pool_ = std::make_unique<WorkerPool>(*store_, p);
+  context_ = std::make_unique<ApiContext>(
+      ApiContext{*store_, *pool_, p.data_dir, options_.max_cases_per_study});
+
+  http_ = std::make_unique<httplib::Server>();
+  http_->set_payload_max_length(options_.max_body_bytes);
+  install_security_and_errors();
+  install_api(*http_, *context_);
+  // httplib refuses paths with ".." segments before it touches the disk.
+  if (fs::is_directory(options_.web_dir)) http_->set_mount_point("/", options_.web_dir);
+
+  const int port = options_.port == 0 ? http_->bind_to_any_port(options_.host)
+                                      : (http_->bind_to_port(options_.host, options_.port)
+                                             ? options_.port
+                                             : -1);
+  if (port < 0)
+    throw std::runtime_error("cannot listen on " + options_.host + ":" +
+                             std::to_string(options_.port) + " (in use, or not an address here)");
+  options_.port = port;
+  pool_->start();
+  listener_ = std::thread([this] { http_->listen_after_bind(); });
+  return port;
+}
+
+void Service::install_security_and_errors() {
+  if (options_.token) {
+    http_->set_pre_routing_handler([expected = "Bearer " + *options_.token](
+                                       const httplib::Request& req, httplib::Response& res) {
+      const std::string got = req.get_header_value("Authorization");
+      // Compares every byte whatever the first difference, so the time
+      // taken says nothing about the token.
+      unsigned diff = got.size() != expected.size();
+      for (std::size_t i = 0; i < expected.size(); ++i)
+        diff |= static_cast<unsigned>(i < got.size() ? got[i] ^ expected[i] : 1);
+      if (diff == 0) return httplib::Server::HandlerResponse::Unhandled;
+      res.set_header("WWW-Authenticate", "Bearer");
+      reply_json(res, 401, {{"error", "this server needs an Authorization: Bearer <token> header"}});
+      return httplib::Server::HandlerResponse::Handled;
+    });
+  }
+  http_->set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;  // a handler's own answer
+    if (res.status == 404)
+      reply_json(res, 404, {{"error", "no endpoint " + req.method + " " + req.path}});
+    else if (res.status == 413)
+      reply_json(res, 413, {{"error", "the body is larger than this server accepts"}});
+    else
+      reply_json(res, res.status, {{"error", "HTTP status " + std::to_string(res.status)}});
+  });
+  http_->set_exception_handler(
+      [](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+        std::string what = "unknown error";
+        try {
+          std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          what = e.what();
+        } catch (...) {
+        }
+        std::cerr << "wecopt serve: " << req.method << " " << req.path << ": " << what << "\n";
+        reply_json(res, 500, {{"error", "internal error: " + what}});
+      });
+}
+
+void Service::stop() {
+  if (stopped_ || !http_) return;
+  stopped_ = true;
+  http_->stop();
+  if (listener_.joinable()) listener_.join();
+  pool_->shutdown();
+}
+
+}  // namespace wecopt::server
