@@ -1,0 +1,21 @@
+if(NOT TARGET wecopt_server)
+  return()
+endif()
+
+# `wecopt serve` as a process of its own, for the tests that kill it.
+add_executable(wecopt_test_serve serve_process_main.cpp)
+target_link_libraries(wecopt_test_serve PRIVATE wecopt_server)
+foreach(lib wecopt_waves wecopt_devices)
+  if(TARGET ${lib})
+    target_link_libraries(wecopt_test_serve PRIVATE ${lib})
+  endif()
+endforeach()
+
+add_executable(wecopt_server_tests
+  options_test.cpp downsample_test.cpp api_test.cpp api_errors_test.cpp
+  load_test.cpp process_test.cpp latency_test.cpp)
+target_link_libraries(wecopt_server_tests PRIVATE wecopt_server GTest::gtest_main)
+target_compile_definitions(wecopt_server_tests PRIVATE
+  WECOPT_TEST_SERVE_BINARY="$<TARGET_FILE:wecopt_test_serve>")
+add_dependencies(wecopt_server_tests wecopt_test_serve)
+gtest_discover_tests(wecopt_server_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include "wecopt/server/options.hpp"
+
+namespace wecopt::server {
+namespace {
+
+std::optional<ServiceOptions> parse(std::vector<std::string> args) {
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  return parse_serve_options(static_cast<int>(argv.size()), argv.data());
+}
+
+}  // namespace
+
+TEST(ServeOptions, DefaultsAreLoopbackPort8080AndTheLocalFiles) {
+  auto o = parse({});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->host, "127.0.0.1");
+  EXPECT_EQ(o->port, 8080);
+  EXPECT_EQ(o->db_path, "wecopt.db");
+  EXPECT_EQ(o->data_dir, "wecopt-data");
+}
+
+TEST(ServeOptions, ReadsEveryOption) {
+  auto o = parse({"--db", "a.db", "--data", "d", "--port", "9000", "--workers", "3",
+                  "--threads-per-case", "2", "--checkpoint-interval", "1.5", "--max-attempts", "5"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->db_path, "a.db");
+  EXPECT_EQ(o->data_dir, "d");
+  EXPECT_EQ(o->port, 9000);
+  EXPECT_EQ(o->workers, 3);
+  EXPECT_EQ(o->threads_per_case, 2);
+  EXPECT_DOUBLE_EQ(o->checkpoint_interval, 1.5);
+  EXPECT_EQ(o->max_attempts, 5);
+}
+
+TEST(ServeOptions, BadValuesNameTheOptionAndItsRange) {
+  try {
+    parse({"--port", "70000"});
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--port must be an integer in [0, 65535]"),
+              std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse({"--workers", "0"}), UsageError);
+  EXPECT_THROW(parse({"--colour", "red"}), UsageError);
+  EXPECT_THROW(parse({"--db"}), UsageError);
+}
+
+TEST(ServeOptions, AnotherAddressThanLoopbackNeedsAToken) {
+  EXPECT_THROW(parse({"--host", "0.0.0.0"}), UsageError);
+  EXPECT_THROW(parse({"--host", "0.0.0.0", "--token", "short"}), UsageError);
+  auto o = parse({"--host", "0.0.0.0", "--token", "0123456789abcdef0123"});
+  ASSERT_TRUE(o);
+  EXPECT_EQ(*o->token, "0123456789abcdef0123");
+  EXPECT_TRUE(is_loopback_host("127.0.0.1"));
+  EXPECT_TRUE(is_loopback_host("::1"));
+  EXPECT_FALSE(is_loopback_host("192.168.1.2"));
+}
+
+TEST(ServeOptions, PoolNeverOversubscribesTheCores) {
+  for (unsigned cores : {1u, 2u, 8u, 16u, 64u}) {
+    ServiceOptions o;
+    size_worker_pool(o, cores);
+    EXPECT_LE(o.workers * o.threads_per_case, static_cast<int>(cores)) << cores;
+    EXPECT_GE(o.workers, 1);
+    ServiceOptions w;
+    w.workers = 3;
+    size_worker_pool(w, cores);
+    EXPECT_EQ(w.workers, 3);
+    if (cores >= 3) {
+      EXPECT_LE(w.workers * w.threads_per_case, static_cast<int>(cores));
+    }
+  }
+}
+
+TEST(ServeOptions, HelpReturnsNothingToRun) { EXPECT_FALSE(parse({"--help"})); }
+
+}  // namespace wecopt::server
