@@ -32,7 +32,9 @@ db::NewCase read_case(const nlohmann::json& j, std::size_t i, std::vector<FieldE
 
 db::NewStudy parse_study_request(const nlohmann::json& body, const StudyLimits& limits) {
   std::vector<FieldError> errors;
-  if (!body.is_object()) throw RequestError(std::vector<FieldError>{{"", "must be a JSON object with \"name\" and \"cases\""}});
+  if (!body.is_object())
+    throw RequestError(
+        std::vector<FieldError>{{"", "must be a JSON object with \"name\" and \"cases\""}});
   db::NewStudy s;
   for (const auto& [key, value] : body.items())
     if (key != "name" && key != "description" && key != "kind" && key != "cases")

@@ -45,10 +45,8 @@ TEST_F(Api, OpenApiDocumentListsExactlyTheRoutesTheServerAnswers) {
                           : r.method == "POST" ? c.Post(path.c_str(), "{}", "application/json")
                                                : c.Delete(path.c_str());
     ASSERT_TRUE(res) << path;
-    for (int s : {res->status}) {
-      EXPECT_NE(std::find(r.statuses.begin(), r.statuses.end(), s), r.statuses.end())
-          << r.method << " " << path << " answered " << s << " (not documented)";
-    }
+    EXPECT_NE(std::find(r.statuses.begin(), r.statuses.end(), res->status), r.statuses.end())
+        << r.method << " " << path << " answered " << res->status << " (not documented)";
     EXPECT_EQ(res->body.find("no endpoint"), std::string::npos) << path;
   }
   auto unknown = c.Get("/api/v1/nothing-here");
@@ -191,7 +189,8 @@ TEST_F(Api, ListingPages) {
   ASSERT_EQ(page["studies"].size(), 2u);
   EXPECT_EQ(page["studies"][0]["name"], "p2");
   EXPECT_EQ(page["next_offset"], 4);
-  for (int i = 1; i <= 5; ++i) c.Post(("/api/v1/studies/" + std::to_string(i) + "/cancel").c_str(), "", "application/json");
+  for (int i = 1; i <= 5; ++i)
+    c.Post(("/api/v1/studies/" + std::to_string(i) + "/cancel").c_str(), "", "application/json");
 }
 
 }  // namespace wecopt::server
