@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "commands.hpp"
+#include "wecopt/server/serve.hpp"
 
 namespace {
 
@@ -11,6 +12,7 @@ using wecopt::cli::Command;
 
 const Command commands[] = {
     {"sim", "run one case file and write its results", wecopt::cli::sim_main},
+    {"serve", "run the study service: REST API, workers and the web page", wecopt::server::serve_main},
 };
 
 void usage(FILE* to) {

@@ -1,14 +1,11 @@
 # The SPH solver: a case in, time series and fields out. No HTTP, SQL or studies.
 file(GLOB WECOPT_SOLVER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-# The solver sources are not on every branch yet; configure without them.
-if(WECOPT_SOLVER_SRC)
-  add_library(wecopt_solver STATIC ${WECOPT_SOLVER_SRC})
-  target_include_directories(wecopt_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${HDF5_INCLUDE_DIRS})
-  target_link_libraries(wecopt_solver PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-                                      PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
-  target_compile_definitions(wecopt_solver PRIVATE WECOPT_SOLVER_VERSION="${WECOPT_SOLVER_VERSION}")
-endif()
+add_library(wecopt_solver STATIC ${WECOPT_SOLVER_SRC})
+target_include_directories(wecopt_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                         PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(wecopt_solver PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
+                                    PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_compile_definitions(wecopt_solver PRIVATE WECOPT_SOLVER_VERSION="${WECOPT_SOLVER_VERSION}")
 
 # Wave theory and record analysis: no SPH inside, usable on its own.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/waves/CMakeLists.txt)
