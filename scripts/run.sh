@@ -5,4 +5,4 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DWECOPT_BUILD_TESTS=OFF >/dev/null
 cmake --build build/release -j"$(nproc)" --target wecopt
-exec build/release/cli/wecopt sim studies/cases/dam_break.json --out runs/dam_break "$@"
+exec build/release/cli/wecopt serve "$@"
