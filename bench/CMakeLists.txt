@@ -1,0 +1,2 @@
+add_executable(wecopt_bench bench_solver.cpp)
+target_link_libraries(wecopt_bench PRIVATE wecopt_solver)
