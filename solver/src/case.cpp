@@ -46,6 +46,7 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.neighbour_skin = r.number("neighbour_skin", 0.15, 0.0, 1.0);
   n.delta_sph = r.number("delta_sph", 0.0, 0.0, 1.0);
   n.artificial_viscosity = r.number("artificial_viscosity", 0.0, 0.0, 1.0);
+  n.vfs_symmetric = r.boolean("vfs_symmetric", false);
 }
 
 void read_wall(FieldReader& r, std::size_t i, Case& c) {

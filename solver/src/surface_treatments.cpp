@@ -43,7 +43,7 @@ void Simulation::surface_pass() {
   const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
   const real eps = case_.numerics.vfs_epsilon, beta = case_.numerics.apd_beta;
-  auto &sx = scratch_a_, &sz = scratch_b_;
+  auto &sx = scratch_a_, &sz = scratch_b_, &kernel_sum = scratch_c_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
@@ -68,6 +68,7 @@ void Simulation::surface_pass() {
     }
     p_.du[i] = su / sw;
     p_.dw[i] = sv / sw;
+    kernel_sum[i] = sw;
     sx[i] = sz[i] = 0;
     if (!p_.free_surface[i] && inside > 0) {
       const real r0 = sum_r / inside;
@@ -76,16 +77,58 @@ void Simulation::surface_pass() {
       sx[i] = scale * shx, sz[i] = scale * shz;
     }
   }
+  if (case_.numerics.vfs_symmetric) symmetric_vfs(kernel_sum);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     if (p_.free_surface[i]) {
-      p_.u[i] -= eps * p_.du[i];
-      p_.w[i] -= eps * p_.dw[i];
+      if (!case_.numerics.vfs_symmetric) {
+        p_.u[i] -= eps * p_.du[i];
+        p_.w[i] -= eps * p_.dw[i];
+      }
     } else {
       p_.x[i] += sx[i];
       p_.z[i] += sz[i];
     }
+  }
+  if (case_.numerics.vfs_symmetric) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (p_.kind[i] == ParticleKind::fluid) p_.u[i] += vfs_du_[i], p_.w[i] += vfs_dw_[i];
+  }
+}
+
+// An option beyond the thesis: VFS as a symmetric pair exchange. Each pair
+// with a free-surface particle in it trades velocity with the weight
+// epsilon W_ij (s_i / sum_i W + s_j / sum_j W), s = 1 on the free surface,
+// so momentum is conserved and kinetic energy can only decrease. The printed
+// (2.12) pulls surface particles toward their neighbours without the
+// reaction on them (docs/solver.md, known behaviour).
+void Simulation::symmetric_vfs(const std::vector<real>& kernel_sum) {
+  const std::size_t n = p_.size();
+  const real support2 = kernel_.support() * kernel_.support();
+  const real eps = case_.numerics.vfs_epsilon;
+  vfs_du_.resize(n);
+  vfs_dw_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vfs_du_[i] = vfs_dw_[i] = 0;
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    const real si = p_.free_surface[i] ? 1 / kernel_sum[i] : 0;
+    const real xi = p_.x[i], zi = p_.z[i], ui = p_.u[i], wi = p_.w[i];
+    const std::uint32_t* nb = search_.list(i);
+    real du = 0, dw = 0;
+    for (std::uint32_t a = 0; a < search_.count(i); ++a) {
+      const std::uint32_t j = nb[a];
+      const real sj = p_.kind[j] == ParticleKind::fluid && p_.free_surface[j] ? 1 / kernel_sum[j] : 0;
+      if (si == 0 && sj == 0) continue;
+      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
+      if (r2 >= support2) continue;
+      const real weight = kernel_.value(std::sqrt(r2)) * (si + sj);
+      du += (p_.u[j] - ui) * weight;
+      dw += (p_.w[j] - wi) * weight;
+    }
+    vfs_du_[i] = eps * du, vfs_dw_[i] = eps * dw;
   }
 }
 

@@ -56,6 +56,7 @@ struct Numerics {
   double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
   double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
   double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
+  bool vfs_symmetric = false;       // momentum-conserving VFS; false: (2.12) as printed
 };
 
 enum class GaugeKind { elevation, point };

@@ -76,6 +76,7 @@ class Simulation final : public SimulationView {
   void rates_pass();
   void density_filter_pass();
   void surface_pass();
+  void symmetric_vfs(const std::vector<real>& kernel_sum);
   void mark_lost_and_check();
   double next_dt() const;
 
@@ -84,7 +85,7 @@ class Simulation final : public SimulationView {
   TaitEquationOfState eos_;
   NeighbourSearch search_;
   ParticleSet p_;
-  std::vector<real> scratch_a_, scratch_b_, scratch_c_;
+  std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   PassTimes times_;
   double time_ = 0, dt_ = 0, dt_first_ = 0;
   long step_ = 0;
