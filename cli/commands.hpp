@@ -9,5 +9,10 @@ struct Command {
 };
 
 int sim_main(int argc, char** argv);
+int run_main(int argc, char** argv);
+int submit_main(int argc, char** argv);
+int status_main(int argc, char** argv);
+int results_main(int argc, char** argv);
+int cancel_main(int argc, char** argv);
 
 }  // namespace wecopt::cli

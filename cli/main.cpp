@@ -13,6 +13,11 @@ using wecopt::cli::Command;
 const Command commands[] = {
     {"sim", "run one case file and write its results", wecopt::cli::sim_main},
     {"serve", "run the study service: REST API, workers and the web page", wecopt::server::serve_main},
+    {"run", "run a study here (grid, designs, nlopt, surrogate) and show its results", wecopt::cli::run_main},
+    {"submit", "send a study to a service", wecopt::cli::submit_main},
+    {"status", "the latest studies, or one study's progress", wecopt::cli::status_main},
+    {"results", "a study's evaluations, best design and main effects", wecopt::cli::results_main},
+    {"cancel", "cancel a study", wecopt::cli::cancel_main},
 };
 
 void usage(FILE* to) {

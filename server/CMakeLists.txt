@@ -7,7 +7,7 @@ file(GLOB WECOPT_SERVER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(wecopt_server STATIC ${WECOPT_SERVER_SRC})
 target_include_directories(wecopt_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(wecopt_server PUBLIC wecopt_db wecopt_solver PkgConfig::HTTPLIB
+target_link_libraries(wecopt_server PUBLIC wecopt_db wecopt_solver wecopt_optimizer PkgConfig::HTTPLIB
                                     PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(wecopt_server PRIVATE
                            WECOPT_DEFAULT_WEB_DIR="${CMAKE_SOURCE_DIR}/web")

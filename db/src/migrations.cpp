@@ -76,6 +76,15 @@ CREATE TABLE clock (
 );
 INSERT INTO clock VALUES (1, 0);
 )SQL"},
+      {2, "studies driven by the optimiser: driver state and outcome", R"SQL(
+-- NULL for a named list of cases. 'running' while the study engine still
+-- asks for designs (the study is resumed at start-up), then 'finished' or
+-- 'cancelled'.
+ALTER TABLE studies ADD COLUMN driver_state TEXT
+  CHECK (driver_state IS NULL OR driver_state IN ('running', 'finished', 'cancelled'));
+-- Best design, convergence history, main effects, fidelity report (JSON).
+ALTER TABLE studies ADD COLUMN outcome TEXT;
+)SQL"},
   };
   return all;
 }

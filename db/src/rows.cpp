@@ -17,12 +17,14 @@ counts AS (
 ),
 study_rows AS (
   SELECT s.id, s.name, s.kind, s.spec, s.created_at, s.cancelled_at, s.deleted_at, s.updated_at,
+         s.driver_state, s.outcome,
          IFNULL(c.queued, 0) AS queued, IFNULL(c.running, 0) AS running,
          IFNULL(c.succeeded, 0) AS succeeded, IFNULL(c.failed, 0) AS failed,
          IFNULL(c.cancelled, 0) AS cancelled, IFNULL(c.done, 0) AS done,
          CASE WHEN s.deleted_at IS NOT NULL THEN 'deleted'
               WHEN IFNULL(c.running, 0) > 0 THEN 'running'
               WHEN IFNULL(c.queued, 0) > 0 THEN 'queued'
+              WHEN s.driver_state = 'running' AND s.cancelled_at IS NULL THEN 'running'
               WHEN s.cancelled_at IS NOT NULL OR IFNULL(c.cancelled, 0) > 0 THEN 'cancelled'
               WHEN IFNULL(c.failed, 0) > 0 THEN 'failed'
               ELSE 'succeeded' END AS state
@@ -31,7 +33,7 @@ study_rows AS (
 
 const char* const study_columns =
     "id, name, kind, spec, created_at, cancelled_at, deleted_at, updated_at, "
-    "queued, running, succeeded, failed, cancelled, done, state";
+    "queued, running, succeeded, failed, cancelled, done, state, driver_state, outcome";
 
 StudyRecord read_study(const Statement& s) {
   StudyRecord r;
@@ -51,6 +53,8 @@ StudyRecord read_study(const Statement& s) {
   const int total = r.counts.total();
   r.progress = total > 0 ? s.real(13) / total : 0.0;
   r.state = s.text(14);
+  r.driver_state = s.optional_text(15);
+  if (auto o = s.optional_text(16)) r.outcome = nlohmann::json::parse(*o);
   return r;
 }
 

@@ -44,7 +44,7 @@ SubmitResult Store::create_study(const NewStudy& study) {
   const std::int64_t stamp = next_stamp();
   Statement(*writer_,
             "INSERT INTO studies (name, kind, spec, idempotency_key, request_hash, created_at, "
-            "updated_at) VALUES (?, ?, ?, ?, ?, ?, ?)")
+            "updated_at, driver_state) VALUES (?, ?, ?, ?, ?, ?, ?, ?)")
       .bind(1, study.name)
       .bind(2, study.kind)
       .bind(3, study.spec.dump())
@@ -52,6 +52,7 @@ SubmitResult Store::create_study(const NewStudy& study) {
       .bind(5, study.request_hash)
       .bind(6, now)
       .bind(7, stamp)
+      .bind(8, study.driven ? std::optional<std::string>("running") : std::nullopt)
       .run();
   const std::int64_t id = writer_->last_insert_id();
   for (std::size_t i = 0; i < study.cases.size(); ++i)
@@ -73,8 +74,43 @@ std::vector<std::int64_t> Store::add_cases(std::int64_t study_id,
   std::vector<std::int64_t> ids;
   for (std::size_t i = 0; i < cases.size(); ++i)
     ids.push_back(insert_case(study_id, first + static_cast<int>(i), cases[i], now, stamp));
+  // Cases added to a study cancelled meanwhile (by another process) never run.
+  Statement(*writer_,
+            "UPDATE cases SET state = 'cancelled', finished_at = ?, updated_at = ? "
+            "WHERE study_id = ? AND state = 'queued' "
+            "AND (SELECT cancelled_at FROM studies WHERE id = ?) IS NOT NULL")
+      .bind(1, now)
+      .bind(2, stamp)
+      .bind(3, study_id)
+      .bind(4, study_id)
+      .run();
   touch_study(study_id, stamp);
   t.commit();
+  return ids;
+}
+
+void Store::save_study_outcome(std::int64_t id, const nlohmann::json& outcome,
+                               const std::string& driver_state) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement(*writer_,
+            "UPDATE studies SET outcome = ?, updated_at = ?, driver_state = CASE "
+            "WHEN cancelled_at IS NOT NULL THEN 'cancelled' ELSE ? END WHERE id = ?")
+      .bind(1, outcome.dump())
+      .bind(2, next_stamp())
+      .bind(3, driver_state)
+      .bind(4, id)
+      .run();
+  t.commit();
+}
+
+std::vector<std::int64_t> Store::unfinished_driven_studies() {
+  auto lease = reader();
+  Statement s(*lease,
+              "SELECT id FROM studies WHERE driver_state = 'running' AND cancelled_at IS NULL "
+              "AND deleted_at IS NULL ORDER BY id");
+  std::vector<std::int64_t> ids;
+  while (s.step()) ids.push_back(s.integer(0));
   return ids;
 }
 
@@ -121,7 +157,9 @@ StudyPage Store::list_studies(const StudyQuery& q) {
 
 std::vector<std::int64_t> Store::cancel_in_transaction(std::int64_t id, std::int64_t stamp) {
   const double now = unix_now();
-  Statement(*writer_, "UPDATE studies SET cancelled_at = IFNULL(cancelled_at, ?) WHERE id = ?")
+  Statement(*writer_,
+            "UPDATE studies SET cancelled_at = IFNULL(cancelled_at, ?), driver_state = CASE "
+            "WHEN driver_state = 'running' THEN 'cancelled' ELSE driver_state END WHERE id = ?")
       .bind(1, now)
       .bind(2, id)
       .run();

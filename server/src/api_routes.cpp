@@ -21,7 +21,7 @@ std::vector<Route> api_routes() {
                              "queued, running, succeeded, failed or cancelled"};
   return {
       {"GET", "/health", "Liveness, solver version and queue counts", {}, {200}, false, h::health},
-      {"POST", "/studies", "Submit a study: {name, description?, kind?: \"list\", cases: [case, ...]}",
+      {"POST", "/studies", "Submit a study: a named list of cases {name, description?, kind?: \"list\", cases: [case, ...]}, or a study with a device and a method (grid, list, nlopt, surrogate; docs/studies.md)",
        {{"Idempotency-Key", "header", "string",
          "a retried POST with the same key and body returns the first study"}},
        {200, 201, 400, 413, 422}, true, h::create_study},

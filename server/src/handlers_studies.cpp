@@ -3,7 +3,9 @@
 #include "wecopt/db/migrations.hpp"
 #include "wecopt/db/store.hpp"
 #include "wecopt/server/http_io.hpp"
+#include "wecopt/optimizer/study_error.hpp"
 #include "wecopt/server/json_views.hpp"
+#include "wecopt/server/study_engine.hpp"
 #include "wecopt/server/study_request.hpp"
 #include "wecopt/server/worker_pool.hpp"
 #include "wecopt/solver/run.hpp"
@@ -32,6 +34,30 @@ nlohmann::json counts_json(const db::StateCounts& n) {
           {"failed", n.failed},       {"cancelled", n.cancelled}, {"total", n.total()}};
 }
 
+void reply_created(ApiContext& ctx, const db::SubmitResult& r, Response& res) {
+  if (!r.replayed) ctx.pool.wake();
+  auto s = ctx.store.study(r.study_id);
+  res.set_header("Location", std::string(api_prefix) + "/studies/" + std::to_string(r.study_id));
+  if (r.replayed) res.set_header("Idempotent-Replayed", "true");
+  reply_json(res, r.replayed ? 200 : 201, study_json(*s));
+}
+
+// A study with a method: the study engine validates, stores and drives it.
+void create_driven_study(ApiContext& ctx, const nlohmann::json& body,
+                         const std::optional<std::string>& key, Response& res) {
+  db::SubmitResult r;
+  try {
+    r = ctx.studies->submit(body, key);
+  } catch (const opt::StudyError& e) {
+    std::vector<FieldError> errors;
+    for (const auto& f : e.errors()) errors.push_back({f.field, f.message});
+    return reply_errors(res, 400, "the study has errors", errors);
+  } catch (const db::IdempotencyConflict& e) {
+    return reply_errors(res, 422, "Idempotency-Key reused", {{"Idempotency-Key", e.what()}});
+  }
+  reply_created(ctx, r, res);
+}
+
 }  // namespace
 
 void health(ApiContext& ctx, const Request&, Response& res) {
@@ -55,6 +81,7 @@ void create_study(ApiContext& ctx, const Request& req, Response& res) {
   } catch (const nlohmann::json::parse_error& e) {
     return reply_errors(res, 400, "the body is not JSON", {{"", e.what()}});
   }
+  if (is_driven_study(body)) return create_driven_study(ctx, body, key, res);
   db::NewStudy study;
   try {
     study = parse_study_request(body, {ctx.max_cases_per_study});
@@ -68,11 +95,7 @@ void create_study(ApiContext& ctx, const Request& req, Response& res) {
   } catch (const db::IdempotencyConflict& e) {
     return reply_errors(res, 422, "Idempotency-Key reused", {{"Idempotency-Key", e.what()}});
   }
-  if (!r.replayed) ctx.pool.wake();
-  auto s = ctx.store.study(r.study_id);
-  res.set_header("Location", std::string(api_prefix) + "/studies/" + std::to_string(r.study_id));
-  if (r.replayed) res.set_header("Idempotent-Replayed", "true");
-  reply_json(res, r.replayed ? 200 : 201, study_json(*s));
+  reply_created(ctx, r, res);
 }
 
 void list_studies(ApiContext& ctx, const Request& req, Response& res) {
@@ -114,7 +137,7 @@ void reply_study_cases(ApiContext& ctx, const Request& req, Response& res, bool 
   const auto page = ctx.store.list_cases(id, query);
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& c : page.cases) cases.push_back(case_summary_json(c));
-  nlohmann::json body = with_study ? study_json(*study) : nlohmann::json::object();
+  nlohmann::json body = with_study ? study_detail_json(*study) : nlohmann::json::object();
   body["cases"] = cases;
   body["cases_total"] = page.total;
   body["cursor"] = page.cursor;
@@ -137,6 +160,7 @@ void list_study_cases(ApiContext& ctx, const Request& req, Response& res) {
 
 void cancel_study(ApiContext& ctx, const Request& req, Response& res) {
   const auto id = path_id(req);
+  if (ctx.studies) ctx.studies->cancel(id);  // no new designs first, then the cases
   auto running = ctx.store.cancel_study(id);
   if (!running) return reply_not_found(res, "study " + std::to_string(id));
   ctx.pool.cancel(*running);
@@ -145,6 +169,7 @@ void cancel_study(ApiContext& ctx, const Request& req, Response& res) {
 
 void delete_study(ApiContext& ctx, const Request& req, Response& res) {
   const auto id = path_id(req);
+  if (ctx.studies) ctx.studies->cancel(id);
   auto r = ctx.store.delete_study(id);
   if (!r.found) return reply_not_found(res, "study " + std::to_string(id));
   ctx.pool.cancel(r.running);

@@ -16,7 +16,7 @@ nlohmann::json or_null(const std::optional<T>& v) {
 
 nlohmann::json study_json(const db::StudyRecord& s) {
   const auto& n = s.counts;
-  return {{"id", s.id},
+  nlohmann::json j = {{"id", s.id},
           {"name", s.name},
           {"kind", s.kind},
           {"description", s.spec.value("description", "")},
@@ -35,6 +35,24 @@ nlohmann::json study_json(const db::StudyRecord& s) {
           {"links",
            {{"self", std::string(api_prefix) + "/studies/" + std::to_string(s.id)},
             {"cases", std::string(api_prefix) + "/studies/" + std::to_string(s.id) + "/cases"}}}};
+  if (s.driver_state) {
+    // A study the engine drives: what it is and the best design so far.
+    j["driver_state"] = *s.driver_state;
+    j["device"] = s.spec.value("device", "");
+    j["evaluations"] = s.outcome.is_object() ? s.outcome.value("evaluations", 0) : 0;
+    j["best"] = s.outcome.is_object() && s.outcome.contains("best") ? s.outcome["best"]
+                                                                     : nlohmann::json(nullptr);
+  }
+  return j;
+}
+
+nlohmann::json study_detail_json(const db::StudyRecord& s) {
+  nlohmann::json j = study_json(s);
+  if (!s.driver_state) return j;
+  j["study"] = s.spec;
+  for (const char* key : {"history", "convergence", "main_effects", "fidelity", "objective", "error"})
+    if (s.outcome.is_object() && s.outcome.contains(key)) j[key] = s.outcome[key];
+  return j;
 }
 
 nlohmann::json case_summary_json(const db::CaseRecord& c) {

@@ -8,6 +8,7 @@
 #include "wecopt/db/store.hpp"
 #include "wecopt/server/api.hpp"
 #include "wecopt/server/http_io.hpp"
+#include "wecopt/server/study_engine.hpp"
 #include "wecopt/server/worker_pool.hpp"
 #include "wecopt/solver/run.hpp"
 
@@ -44,8 +45,9 @@ int Service::start() {
   p.checkpoint_interval = options_.checkpoint_interval;
   p.max_attempts = options_.max_attempts;
   pool_ = std::make_unique<WorkerPool>(*store_, p);
+  studies_ = std::make_unique<StudyEngine>(*store_, *pool_, p.data_dir, options_.max_cases_per_study);
   context_ = std::make_unique<ApiContext>(
-      ApiContext{*store_, *pool_, p.data_dir, options_.max_cases_per_study});
+      ApiContext{*store_, *pool_, p.data_dir, options_.max_cases_per_study, studies_.get()});
 
   http_ = std::make_unique<httplib::Server>();
   http_->set_payload_max_length(options_.max_body_bytes);
@@ -63,6 +65,8 @@ int Service::start() {
                              std::to_string(options_.port) + " (in use, or not an address here)");
   options_.port = port;
   pool_->start();
+  if (const int n = studies_->resume_unfinished(); n > 0)
+    std::cerr << "wecopt serve: resuming " << n << " unfinished stud" << (n == 1 ? "y" : "ies") << "\n";
   listener_ = std::thread([this] { http_->listen_after_bind(); });
   return port;
 }
@@ -111,6 +115,7 @@ void Service::stop() {
   stopped_ = true;
   http_->stop();
   if (listener_.joinable()) listener_.join();
+  studies_->stop();
   pool_->shutdown();
 }
 

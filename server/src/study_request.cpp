@@ -58,7 +58,8 @@ db::NewStudy parse_study_request(const nlohmann::json& body, const StudyLimits& 
   if (body.contains("kind")) {
     const auto& k = body["kind"];
     if (!k.is_string() || k.get<std::string>() != "list")
-      errors.push_back({"/kind", "must be \"list\" (a named list of cases)"});
+      errors.push_back({"/kind", "must be \"list\" (a named list of cases); a sweep or an "
+                                 "optimisation names a \"device\" and a \"method\" instead"});
   }
 
   if (!body.contains("cases")) {

@@ -60,8 +60,13 @@ struct StudyRecord {
   StateCounts counts;
   double progress = 0;  // finished cases plus running fractions, over all cases
   // queued | running | succeeded | failed | cancelled | deleted, derived
-  // from the cases in SQL so that listing can filter on it.
+  // from the cases in SQL so that listing can filter on it. A study the
+  // optimiser still drives is running even between its rounds of cases.
   std::string state;
+  // Studies driven by the study engine: "running", "finished" or
+  // "cancelled", and what the engine last saved (best design, history...).
+  std::optional<std::string> driver_state;
+  nlohmann::json outcome;  // null until the engine saves one
 };
 
 // A new case: its canonical JSON (defaults filled in) and the hash of its
@@ -81,6 +86,7 @@ struct NewStudy {
   std::vector<NewCase> cases;
   std::optional<std::string> idempotency_key;
   std::string request_hash;  // of the submitted body, to spot a reused key
+  bool driven = false;       // the study engine adds its cases as it goes
 };
 
 struct SubmitResult {

@@ -52,6 +52,13 @@ class Store {
   // cached cases may point at them.
   DeleteResult delete_study(std::int64_t id);
 
+  // Studies the study engine drives. Saving the outcome stamps the study;
+  // a cancelled study keeps "cancelled" whatever state is saved after.
+  void save_study_outcome(std::int64_t id, const nlohmann::json& outcome,
+                          const std::string& driver_state);
+  // Driven studies to resume at start-up: still running, not cancelled or deleted.
+  std::vector<std::int64_t> unfinished_driven_studies();
+
   // Cases.
   std::optional<CaseRecord> case_by_id(std::int64_t id);
   CasePage list_cases(std::int64_t study_id, const CaseQuery& q);

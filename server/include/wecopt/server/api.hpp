@@ -23,12 +23,14 @@ class Store;
 namespace wecopt::server {
 
 class WorkerPool;
+class StudyEngine;
 
 struct ApiContext {
   db::Store& store;
   WorkerPool& pool;
   std::filesystem::path data_dir;
   int max_cases_per_study = 10000;
+  StudyEngine* studies = nullptr;  // drives grid, design-list, nlopt and surrogate studies
 };
 
 struct Parameter {

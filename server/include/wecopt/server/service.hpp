@@ -19,6 +19,7 @@ class Store;
 namespace wecopt::server {
 
 class WorkerPool;
+class StudyEngine;
 struct ApiContext;
 
 class Service {
@@ -41,6 +42,7 @@ class Service {
   ServiceOptions options_;
   std::unique_ptr<db::Store> store_;
   std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<StudyEngine> studies_;
   std::unique_ptr<ApiContext> context_;
   std::unique_ptr<httplib::Server> http_;
   std::thread listener_;

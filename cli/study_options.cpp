@@ -1,0 +1,54 @@
+#include "study_options.hpp"
+
+namespace wecopt::cli {
+namespace {
+
+int positive_int(const std::string& option, const std::string& v, int hi) {
+  try {
+    std::size_t used = 0;
+    const int n = std::stoi(v, &used);
+    if (used == v.size() && n >= 1 && n <= hi) return n;
+  } catch (const std::exception&) {
+  }
+  throw CommandError(option + " must be an integer in [1, " + std::to_string(hi) + "] (got \"" + v + "\")");
+}
+
+}  // namespace
+
+StudyOptions parse_study_options(int argc, char** argv, const std::set<std::string>& allowed) {
+  StudyOptions o;
+  if (const char* t = std::getenv("WECOPT_TOKEN")) o.source.token = t;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      o.help = true;
+      continue;
+    }
+    if (a.size() < 2 || a[0] != '-') {
+      o.positional.push_back(a);
+      continue;
+    }
+    if (!allowed.count(a)) {
+      std::string list;
+      for (const auto& x : allowed) list += (list.empty() ? "" : ", ") + x;
+      throw CommandError("unknown option " + a + " (this command takes " + list + ")");
+    }
+    if (i + 1 >= argc) throw CommandError(a + " needs a value");
+    const std::string v = argv[++i];
+    if (a == "--server") o.source.server = v;
+    else if (a == "--token") o.source.token = v;
+    else if (a == "--db") o.source.db_path = v;
+    else if (a == "--data") o.data_dir = v;
+    else if (a == "--workers") o.workers = positive_int(a, v, 256);
+    else if (a == "--threads-per-case") o.threads_per_case = positive_int(a, v, 256);
+    else if (a == "--key") o.idempotency_key = v;
+    else if (a == "--format") {
+      if (v != "table" && v != "csv" && v != "json")
+        throw CommandError("--format must be table, csv or json (got \"" + v + "\")");
+      o.format = v;
+    }
+  }
+  return o;
+}
+
+}  // namespace wecopt::cli

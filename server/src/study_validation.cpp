@@ -1,0 +1,106 @@
+// A study checked against the device table before anything is stored.
+#include "design_cases.hpp"
+#include "wecopt/optimizer/study_error.hpp"
+#include "wecopt/server/study_engine.hpp"
+#include "wecopt/solver/error.hpp"
+
+namespace wecopt::server {
+namespace {
+
+std::string range_text(const DeviceVariable& v) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%.6g, %.6g] %s", v.min, v.max, v.unit.c_str());
+  return buf;
+}
+
+// The design the device is asked to build at submission: each variable's
+// first level, or the middle of its range.
+std::vector<double> probe_design(const opt::StudySpec& spec) {
+  std::vector<double> x;
+  for (const auto& v : spec.variables) x.push_back(v.discrete() ? v.levels.front() : (v.min + v.max) / 2);
+  return x;
+}
+
+}  // namespace
+
+std::size_t planned_evaluations(const opt::StudySpec& spec) {
+  std::size_t designs = 0;
+  if (std::holds_alternative<opt::GridMethod>(spec.method)) {
+    designs = 1;
+    for (const auto& v : spec.variables) designs *= v.grid_levels().size();
+  } else if (auto* l = std::get_if<opt::ListMethod>(&spec.method)) {
+    designs = l->points.size();
+  } else if (auto* n = std::get_if<opt::NloptMethod>(&spec.method)) {
+    designs = static_cast<std::size_t>(n->max_evaluations);
+  } else if (auto* s = std::get_if<opt::SurrogateMethod>(&spec.method)) {
+    designs = static_cast<std::size_t>(s->max_evaluations);
+  }
+  const std::size_t reruns = spec.resolution.multi_fidelity()
+                                 ? static_cast<std::size_t>(spec.resolution.rerun_best) *
+                                       (spec.resolution.dx_fractions.size() - 1)
+                                 : 0;
+  return designs + reruns;
+}
+
+namespace {
+
+std::size_t cases_needed(const opt::StudySpec& spec) {
+  return planned_evaluations(spec) * spec.sea_states.size();
+}
+
+}  // namespace
+
+std::string driven_study_kind(const opt::StudySpec& spec) {
+  if (std::holds_alternative<opt::GridMethod>(spec.method)) return "grid";
+  if (std::holds_alternative<opt::ListMethod>(spec.method)) return "designs";
+  if (std::holds_alternative<opt::NloptMethod>(spec.method)) return "nlopt";
+  return "surrogate";
+}
+
+bool is_driven_study(const nlohmann::json& body) {
+  return body.is_object() && (body.contains("method") || body.contains("device"));
+}
+
+opt::StudySpec validate_study(const nlohmann::json& body, int max_cases) {
+  const auto vocabularies = device_vocabularies();
+  opt::StudySpec spec = opt::parse_study(body, vocabularies);
+  const auto device = find_device_builder(spec.device);
+  std::vector<opt::FieldError> errors;
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const auto& v = spec.variables[i];
+    for (const auto& dv : device->variables) {
+      if (dv.name != v.name) continue;
+      const std::string at = "/variables/" + std::to_string(i);
+      const std::string allowed = "must be in " + range_text(dv) + " for device " + spec.device;
+      if (v.discrete()) {
+        for (std::size_t k = 0; k < v.levels.size(); ++k)
+          if (v.levels[k] < dv.min || v.levels[k] > dv.max)
+            errors.push_back({at + "/levels/" + std::to_string(k), allowed});
+      } else {
+        if (v.min < dv.min) errors.push_back({at + "/min", allowed});
+        if (v.max > dv.max) errors.push_back({at + "/max", allowed});
+      }
+    }
+  }
+  if (cases_needed(spec) > static_cast<std::size_t>(max_cases))
+    errors.push_back({"/method", "needs up to " + std::to_string(cases_needed(spec)) +
+                                     " cases (designs x sea states); this server runs at most " +
+                                     std::to_string(max_cases) + " per study"});
+  if (errors.empty()) {
+    try {
+      design_cases(spec, *device, probe_design(spec), spec.resolution.dx_fractions.back());
+    } catch (const CaseError& e) {
+      for (const FieldError& f : e.errors()) {
+        if (f.field.rfind("/fixed", 0) == 0) errors.push_back({f.field, f.message});
+        else
+          errors.push_back({"/fixed", "device " + spec.device +
+                                          " builds an invalid case from these parameters (case field " +
+                                          f.field + ": " + f.message + ")"});
+      }
+    }
+  }
+  if (!errors.empty()) throw opt::StudyError(std::move(errors));
+  return spec;
+}
+
+}  // namespace wecopt::server
