@@ -1,0 +1,123 @@
+// `wecopt run` runs a grid study locally into the same store; running it
+// again answers everything from the store (no case runs twice), and a new
+// study of the same designs is answered from the result cache.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "tank_studies.hpp"
+#include "wecopt/db/store.hpp"
+#include "wecopt/solver/run.hpp"
+
+namespace wecopt::server {
+using namespace test;
+
+namespace {
+
+int run_cli(const std::string& args, const std::filesystem::path& log) {
+  const std::string cmd = std::string(WECOPT_CLI_BINARY) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+struct StoreTotals {
+  int studies = 0, cases = 0, attempts = 0, cached = 0, succeeded = 0;
+};
+
+StoreTotals totals(const std::filesystem::path& db) {
+  db::Store store(db.string(), solver_version(), 1);
+  StoreTotals t;
+  for (const auto& s : store.list_studies({}).studies) {
+    ++t.studies;
+    for (const auto& c : store.list_cases(s.id, {}).cases) {
+      ++t.cases;
+      t.attempts += c.attempts;
+      t.cached += c.cached_from.has_value();
+      t.succeeded += c.state == db::CaseState::succeeded;
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+TEST(CliRun, GridStudyTwiceRunsEachCaseOnce) {
+  TempDir dir;
+  const auto file = dir.path() / "grid.json";
+  std::ofstream(file) << tank_grid().dump(2);
+  const auto db = dir.path() / "w.db";
+  const std::string args = "run " + file.string() + " --db " + db.string() + " --data " +
+                           (dir.path() / "data").string() + " --workers 2 --threads-per-case 1";
+
+  ASSERT_EQ(run_cli(args, dir.path() / "first.log"), 0) << read_text(dir.path() / "first.log");
+  const std::string first = read_text(dir.path() / "first.log");
+  EXPECT_NE(first.find("best: {\"depth\":0.3"), std::string::npos) << first;
+  EXPECT_NE(first.find("main effects"), std::string::npos);
+  const StoreTotals a = totals(db);
+  EXPECT_EQ(a.studies, 1);
+  EXPECT_EQ(a.cases, 6);
+  EXPECT_EQ(a.succeeded, 6);
+  EXPECT_EQ(a.attempts, 6);  // one solver run per case
+
+  ASSERT_EQ(run_cli(args, dir.path() / "second.log"), 0) << read_text(dir.path() / "second.log");
+  const StoreTotals b = totals(db);
+  EXPECT_EQ(b.studies, 1);   // the same study, continued
+  EXPECT_EQ(b.cases, 6);
+  EXPECT_EQ(b.attempts, 6);  // nothing ran again
+  EXPECT_NE(read_text(dir.path() / "second.log").find("best: {\"depth\":0.3"), std::string::npos);
+
+  // Another study of the same designs: every case from the result cache.
+  std::ofstream(file) << tank_grid("the same designs again").dump(2);
+  ASSERT_EQ(run_cli(args, dir.path() / "third.log"), 0) << read_text(dir.path() / "third.log");
+  const StoreTotals c = totals(db);
+  EXPECT_EQ(c.studies, 2);
+  EXPECT_EQ(c.cases, 12);
+  EXPECT_EQ(c.attempts, 6);
+  EXPECT_EQ(c.cached, 6);
+
+  // results reads the same store: csv has a header and one row per design.
+  ASSERT_EQ(run_cli("results 1 --format csv --db " + db.string(), dir.path() / "results.csv"), 0);
+  const std::string csv = read_text(dir.path() / "results.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7) << csv;
+  EXPECT_EQ(csv.rfind("evaluation,depth,length,dx_fraction,", 0), 0u) << csv;
+}
+
+TEST(CliRun, BadStudyFileExitsWith2NamingTheField) {
+  TempDir dir;
+  auto j = tank_grid();
+  j["variables"][0]["levels"] = {0.2, 9.0};
+  const auto file = dir.path() / "bad.json";
+  std::ofstream(file) << j.dump();
+  const auto log = dir.path() / "bad.log";
+  EXPECT_EQ(run_cli("run " + file.string() + " --db " + (dir.path() / "w.db").string(), log), 2);
+  EXPECT_NE(read_text(log).find("/variables/0/levels/1"), std::string::npos) << read_text(log);
+}
+
+TEST(CliRun, SubmitStatusResultsAndCancelAgainstAServer) {
+  TempDir dir;
+  RunningService server{dir.path()};
+  const std::string url = " --server http://127.0.0.1:" + std::to_string(server.port());
+  const auto file = dir.path() / "grid.json";
+  std::ofstream(file) << tank_grid().dump(2);
+  ASSERT_EQ(run_cli("submit " + file.string() + url, dir.path() / "submit.log"), 0)
+      << read_text(dir.path() / "submit.log");
+  EXPECT_EQ(read_text(dir.path() / "submit.log").rfind("1 ", 0), 0u) << read_text(dir.path() / "submit.log");
+  httplib::Client c = server.client();
+  ASSERT_TRUE(wait_until([&] { return driver_done(study_view(c, 1)); }, 120));
+  ASSERT_EQ(run_cli("status 1" + url, dir.path() / "status.log"), 0);
+  EXPECT_NE(read_text(dir.path() / "status.log").find("succeeded"), std::string::npos);
+  ASSERT_EQ(run_cli("results 1 --format json" + url, dir.path() / "results.json"), 0);
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "results.json"));
+  EXPECT_EQ(j["history"].size(), 6u);
+  ASSERT_EQ(run_cli("cancel 1" + url, dir.path() / "cancel.log"), 0) << read_text(dir.path() / "cancel.log");
+  EXPECT_EQ(run_cli("status 99" + url, dir.path() / "missing.log"), 2);
+  EXPECT_NE(read_text(dir.path() / "missing.log").find("404"), std::string::npos);
+}
+
+}  // namespace wecopt::server

@@ -1,0 +1,76 @@
+// A study is checked against the device table before it is stored: every
+// message names the field and the allowed range.
+#include <gtest/gtest.h>
+
+#include "tank_studies.hpp"
+#include "wecopt/optimizer/study_error.hpp"
+#include "wecopt/server/device_builder.hpp"
+#include "wecopt/server/study_engine.hpp"
+
+namespace wecopt::server {
+using namespace test;
+
+namespace {
+
+// The field errors of validating `j`; empty when it passes.
+std::vector<opt::FieldError> errors_of(const nlohmann::json& j, int max_cases = 10000) {
+  try {
+    validate_study(j, max_cases);
+  } catch (const opt::StudyError& e) {
+    return e.errors();
+  }
+  return {};
+}
+
+bool has_error(const std::vector<opt::FieldError>& errors, const std::string& field, const std::string& words) {
+  for (const auto& e : errors)
+    if (e.field == field && e.message.find(words) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST(StudyValidation, TheTankGridPasses) { EXPECT_TRUE(errors_of(tank_grid()).empty()); }
+
+TEST(StudyValidation, UnknownDeviceListsTheRegisteredKinds) {
+  auto j = tank_grid();
+  j["device"] = "submarine";
+  EXPECT_TRUE(has_error(errors_of(j), "/device", "tank"));
+}
+
+TEST(StudyValidation, VariableOutsideTheDeviceRangeNamesTheRange) {
+  auto j = tank_study("deep", {{{"name", "depth"}, {"min", 0.2}, {"max", 50.0}}},
+                      {{"kind", "nlopt"}, {"algorithm", "LN_BOBYQA"}, {"max_evaluations", 5}});
+  const auto errors = errors_of(j);
+  EXPECT_TRUE(has_error(errors, "/variables/0/max", "[0.02, 5] m")) << errors.size();
+  j["variables"] = {{{"name", "depth"}, {"levels", {0.01, 0.2}}}};
+  j["method"] = {{"kind", "grid"}};
+  EXPECT_TRUE(has_error(errors_of(j), "/variables/0/levels/0", "[0.02, 5] m"));
+}
+
+TEST(StudyValidation, BadFixedParameterIsNamedByTheDevice) {
+  auto j = tank_grid();
+  j["fixed"]["colour"] = "blue";
+  j["fixed"]["end_time"] = -1;
+  const auto errors = errors_of(j);
+  EXPECT_TRUE(has_error(errors, "/fixed/colour", "")) << errors.size();
+  EXPECT_TRUE(has_error(errors, "/fixed/end_time", "0.001"));
+}
+
+TEST(StudyValidation, AKnobNeitherVariedNorFixedIsRequired) {
+  auto j = tank_grid();
+  j["variables"] = {{{"name", "depth"}, {"levels", {0.2, 0.3}}}};
+  EXPECT_TRUE(has_error(errors_of(j), "/fixed/length", ""));
+}
+
+TEST(StudyValidation, FigureTheDeviceDoesNotHaveIsRefused) {
+  auto j = tank_grid();
+  j["objective"]["figure"] = "EEI";
+  EXPECT_TRUE(has_error(errors_of(j), "/objective/figure", "bottom_pressure"));
+}
+
+TEST(StudyValidation, StudyNeedingMoreCasesThanTheServerRunsIsRefused) {
+  EXPECT_TRUE(has_error(errors_of(tank_grid(), 5), "/method", "needs up to 6 cases"));
+}
+
+}  // namespace wecopt::server
