@@ -3,6 +3,11 @@
 // study of the same designs is answered from the result cache.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 
@@ -86,6 +91,57 @@ TEST(CliRun, GridStudyTwiceRunsEachCaseOnce) {
   const std::string csv = read_text(dir.path() / "results.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7) << csv;
   EXPECT_EQ(csv.rfind("evaluation,depth,length,dx_fraction,", 0), 0u) << csv;
+}
+
+TEST(CliRun, InterruptedRunContinuesWhereItStopped) {
+  TempDir dir;
+  const auto file = dir.path() / "grid.json";
+  std::ofstream(file) << tank_grid("interrupted", 0.15).dump(2);  // six cases of 0.15 s
+  const auto db = dir.path() / "w.db";
+  const std::string args = "run " + file.string() + " --db " + db.string() + " --data " +
+                           (dir.path() / "data").string() + " --workers 1 --threads-per-case 1";
+  const std::string cmd = std::string(WECOPT_CLI_BINARY) + " " + args;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Stop it once two cases have finished, as Ctrl-C would.
+  std::map<std::int64_t, int> attempts_before;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        if (!std::filesystem::exists(db)) return false;
+        try {
+          return totals(db).succeeded >= 2;
+        } catch (const std::exception&) {
+          return false;  // the database is being created
+        }
+      },
+      60));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  {
+    db::Store store(db.string(), solver_version(), 1);
+    for (const auto& c : store.list_cases(1, {}).cases)
+      if (c.state == db::CaseState::succeeded) attempts_before[c.id] = c.attempts;
+  }
+  ASSERT_GE(attempts_before.size(), 2u);
+  EXPECT_LT(attempts_before.size(), 6u) << "the run finished before it was stopped";
+
+  ASSERT_EQ(run_cli(args, dir.path() / "again.log"), 0) << read_text(dir.path() / "again.log");
+  db::Store store(db.string(), solver_version(), 1);
+  const auto cases = store.list_cases(1, {}).cases;
+  EXPECT_EQ(cases.size(), 6u);
+  for (const auto& c : cases) {
+    EXPECT_EQ(c.state, db::CaseState::succeeded);
+    if (attempts_before.count(c.id)) EXPECT_EQ(c.attempts, attempts_before[c.id]) << "case " << c.id << " ran again";
+  }
 }
 
 TEST(CliRun, BadStudyFileExitsWith2NamingTheField) {
