@@ -11,3 +11,10 @@ target_link_libraries(wecopt_server PUBLIC wecopt_db wecopt_solver wecopt_optimi
                                     PRIVATE ${HDF5_C_LIBRARIES})
 target_compile_definitions(wecopt_server PRIVATE
                            WECOPT_DEFAULT_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
+# The OWC and overtopping study devices build their cases for the devices
+# module's "device" section, so they come with it.
+if(TARGET wecopt_devices)
+  target_sources(wecopt_server PRIVATE src/devices/owc_device.cpp src/devices/overtopping_device.cpp)
+  target_link_libraries(wecopt_server PUBLIC wecopt_devices)
+  target_compile_definitions(wecopt_server PRIVATE WECOPT_HAVE_DEVICES)
+endif()

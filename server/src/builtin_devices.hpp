@@ -7,4 +7,10 @@ namespace wecopt::server {
 // A calm rectangular tank (tank_device.cpp).
 DeviceBuilder still_tank_device();
 
+#ifdef WECOPT_HAVE_DEVICES
+// The devices module's tanks (devices/*.cpp), built with it.
+DeviceBuilder owc_device();
+DeviceBuilder overtopping_device();
+#endif
+
 }  // namespace wecopt::server

@@ -3,6 +3,9 @@
 #include <stdexcept>
 
 #include "builtin_devices.hpp"
+#ifdef WECOPT_HAVE_DEVICES
+#include "wecopt/devices/register_devices.hpp"
+#endif
 #include "wecopt/server/device_builder.hpp"
 
 namespace wecopt::server {
@@ -16,7 +19,13 @@ struct Registry {
 Registry& registry() {
   static Registry* r = [] {
     auto* reg = new Registry;
-    for (DeviceBuilder d : {still_tank_device()}) {
+    std::vector<DeviceBuilder> builtin = {still_tank_device()};
+#ifdef WECOPT_HAVE_DEVICES
+    devices::register_devices();  // the "device" case section these cases use
+    builtin.push_back(owc_device());
+    builtin.push_back(overtopping_device());
+#endif
+    for (DeviceBuilder d : builtin) {
       const std::string kind = d.kind;
       reg->by_kind[kind] = std::make_shared<const DeviceBuilder>(std::move(d));
     }

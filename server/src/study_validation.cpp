@@ -48,6 +48,17 @@ std::size_t cases_needed(const opt::StudySpec& spec) {
   return planned_evaluations(spec) * spec.sea_states.size();
 }
 
+// Where a study sets what a case field complains about: the devices'
+// "device" section is filled from the fixed parameters and the variables,
+// its "wave" from the sea states. Empty: the builder's own doing.
+std::string study_field(const std::string& case_field) {
+  auto starts = [&](const char* p) { return case_field.rfind(p, 0) == 0; };
+  if (starts("/fixed") || starts("/sea_states")) return case_field;
+  if (starts("/device/wave")) return "/sea_states";
+  if (starts("/device/") && !starts("/device/kind")) return "/fixed/" + case_field.substr(8);
+  return "";
+}
+
 }  // namespace
 
 std::string driven_study_kind(const opt::StudySpec& spec) {
@@ -91,7 +102,7 @@ opt::StudySpec validate_study(const nlohmann::json& body, int max_cases) {
       design_cases(spec, *device, probe_design(spec), spec.resolution.dx_fractions.back());
     } catch (const CaseError& e) {
       for (const FieldError& f : e.errors()) {
-        if (f.field.rfind("/fixed", 0) == 0) errors.push_back({f.field, f.message});
+        if (auto field = study_field(f.field); !field.empty()) errors.push_back({field, f.message});
         else
           errors.push_back({"/fixed", "device " + spec.device +
                                           " builds an invalid case from these parameters (case field " +
