@@ -36,6 +36,9 @@ struct StudyEngine::Active {
 StudyEngine::StudyEngine(db::Store& store, WorkerPool& pool, std::filesystem::path data_dir,
                          int max_cases_per_study)
     : store_(store), pool_(pool), data_dir_(std::move(data_dir)), max_cases_(max_cases_per_study) {
+  // Loads the device table now, which registers the case sections its
+  // devices' cases use, before any worker parses one of their cases.
+  device_builders();
   thread_ = std::thread([this] { loop(); });
 }
 
