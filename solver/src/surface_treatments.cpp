@@ -57,7 +57,9 @@ void Simulation::surface_pass() {
       const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
       if (r2 >= support2 || r2 == 0) continue;
       const real r = std::sqrt(r2);
-      const real wij = kernel_.value(r);
+      // VFS averages over the fluid: a wall's velocity in the average would
+      // act as a friction of 7.5 % per step and glue surface particles to it.
+      const real wij = p_.kind[j] == ParticleKind::fluid ? kernel_.value(r) : 0;
       sw += wij;
       su += (ui - p_.u[j]) * wij;
       sv += (wi - p_.w[j]) * wij;
@@ -120,7 +122,8 @@ void Simulation::symmetric_vfs(const std::vector<real>& kernel_sum) {
     real du = 0, dw = 0;
     for (std::uint32_t a = 0; a < search_.count(i); ++a) {
       const std::uint32_t j = nb[a];
-      const real sj = p_.kind[j] == ParticleKind::fluid && p_.free_surface[j] ? 1 / kernel_sum[j] : 0;
+      if (p_.kind[j] != ParticleKind::fluid) continue;
+      const real sj = p_.free_surface[j] ? 1 / kernel_sum[j] : 0;
       if (si == 0 && sj == 0) continue;
       const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
       if (r2 >= support2) continue;
