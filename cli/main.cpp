@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "wecopt/server/serve.hpp"
+#include "wecopt/solver/wave_tank.hpp"
 
 namespace {
 
@@ -12,6 +13,7 @@ using wecopt::cli::Command;
 
 const Command commands[] = {
     {"sim", "run one case file and write its results", wecopt::cli::sim_main},
+    {"analyze", "analyse the wave gauges of a finished run", wecopt::cli::analyze_main},
     {"serve", "run the study service: REST API, workers and the web page", wecopt::server::serve_main},
 };
 
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
     std::printf("%s\n", wecopt_version_string());
     return 0;
   }
+  wecopt::register_wave_tank();
   for (const auto& c : commands)
     if (!std::strcmp(argv[1], c.name)) return c.main(argc - 2, argv + 2);
   std::fprintf(stderr, "wecopt: unknown command '%s'\n\n", argv[1]);

@@ -3,6 +3,7 @@
 
 #include "wecopt/server/serve.hpp"
 #include "wecopt/server/service.hpp"
+#include "wecopt/solver/wave_tank.hpp"
 
 namespace wecopt::server {
 
@@ -15,6 +16,7 @@ int serve_main(int argc, char** argv) {
     return 2;
   }
   if (!options) return 0;  // --help
+  register_wave_tank();
 
   // Every thread started from here on inherits the blocked signals; this
   // thread alone receives them, through sigwait, and shuts down in order.

@@ -146,6 +146,7 @@ void Simulation::advance() {
     ++step_;
     place_walls(time_);
   }
+  damping_pass();
   const int every = case_.numerics.density_filter_interval;
   if (every > 0 && step_ % every == 0) {
     Stopwatch s(times_.filter);

@@ -65,6 +65,13 @@ struct GaugeSpec {
   double x = 0, z = 0;
 };
 
+// Passive absorption (2.23)-(2.24): fluid velocities in x0 <= x <= x1 (or
+// x1 <= x <= x0) are scaled each step by 1 - dt beta ((x - x0)/(x1 - x0))^2.
+struct DampingZone {
+  double x0 = 0, x1 = 0;
+  double beta = 10;
+};
+
 struct Case {
   std::string name;
   double dx = 0;
@@ -84,6 +91,7 @@ struct Case {
   // group velocity for the c0 rule. Zero without waves.
   double wave_celerity = 0;
   double max_group_velocity = 0;
+  std::vector<DampingZone> damping_zones;
   // Monitors added by sections (devices, wave analysis): each run makes
   // its own, so one Case can be run many times.
   std::vector<std::function<std::shared_ptr<Monitor>(const Case&)>> monitors;

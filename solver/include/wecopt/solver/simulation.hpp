@@ -76,6 +76,7 @@ class Simulation final : public SimulationView {
   void rates_pass();
   void density_filter_pass();
   void surface_pass();
+  void damping_pass();  // damping_zone.cpp
   void mark_lost_and_check();
   double next_dt() const;
 

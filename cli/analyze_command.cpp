@@ -1,0 +1,119 @@
+// wecopt analyze DIR [--spin-up S] [--until S]
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "commands.hpp"
+#include "wave_run_analysis.hpp"
+#include "wecopt/solver/results_file.hpp"
+
+namespace wecopt::cli {
+
+namespace {
+
+void analyze_usage(FILE* to) {
+  std::fprintf(to,
+               "usage: wecopt analyze DIR [--spin-up SECONDS] [--until SECONDS]\n\n"
+               "Analyses every wave gauge of a finished wave-tank run in DIR (results.h5 and\n"
+               "summary.json from `wecopt sim`): dominant frequency, harmonics, zero-up-crossing\n"
+               "height, Hm0, peak frequency, energy density, RMSE against Stokes second order,\n"
+               "velocity probes, energy windows (3.2) and the two-gauge reflection coefficient.\n"
+               "Prints a table and writes DIR/analysis.json.\n\n"
+               "  --spin-up S   discard samples before t = S (default: the wave's arrival at the\n"
+               "                farthest gauge at the group velocity, plus 3 periods)\n"
+               "  --until S     discard samples after t = S (default: keep to the end)\n");
+}
+
+double number_or(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+void print_table(const nlohmann::json& a) {
+  const bool regular = a["wave"]["type"] == "regular";
+  std::printf("spin-up: %.3f s\n", a["spin_up_s"].get<double>());
+  if (regular)
+    std::printf("target: H = %.4g m, f = %.4f Hz, wavelength %.4g m, depth %.4g m\n\n", a["wave"]["height"].get<double>(),
+                a["wave"]["frequency_hz"].get<double>(), a["wave"]["wavelength"].get<double>(), a["wave"]["depth"].get<double>());
+  else
+    std::printf("target: JONSWAP fp = %.4f Hz, Hm0 = %.4g m (%d components, seed %llu)\n\n",
+                a["wave"]["peak_frequency_hz"].get<double>(), a["wave"]["hm0"].get<double>(), a["wave"]["components"].get<int>(),
+                a["wave"]["seed"].get<unsigned long long>());
+  std::printf("%-18s %8s %10s %8s %9s %9s %9s %10s %9s\n", "gauge", "x (m)", "f_dom (Hz)", "df (%)", "H_mean (m)",
+              "Hm0 (m)", "fp (Hz)", "E (J/m^2)", "RMSE (m)");
+  for (const auto& [name, g] : a["gauges"].items()) {
+    if (g.contains("note")) {
+      std::printf("%-18s %8.3f  %s\n", name.c_str(), g["x"].get<double>(), g["note"].get<std::string>().c_str());
+      continue;
+    }
+    const double df = regular ? g["theory"]["frequency_difference_percent"].get<double>()
+                              : g["theory"]["peak_frequency_difference_percent"].get<double>();
+    std::printf("%-18s %8.3f %10.4f %8.2f %9.4f %9.4f %9.4f %10.4f %9.4f\n", name.c_str(), g["x"].get<double>(),
+                g["dominant_frequency_hz"].get<double>(), df, g["zero_upcrossing"]["mean_height_m"].get<double>(),
+                g["hm0_m"].get<double>(), g["peak_frequency_hz"].get<double>(),
+                g["energy_density_j_per_m2"].get<double>(), number_or(g, "rmse_m"));
+  }
+  for (const auto& [name, p] : a["velocity_probes"].items())
+    std::printf("probe %-12s x = %.3f z = %.3f: RMSE u %.4f m/s, w %.4f m/s\n", name.c_str(), p["x"].get<double>(),
+                p["z"].get<double>(), number_or(p, "rmse_u_m_per_s"), number_or(p, "rmse_w_m_per_s"));
+  for (const auto& [name, e] : a["energy_windows"].items())
+    std::printf("energy %-11s x = %.3f: E_SPH (3.2) %.4f J/m^2 (kinetic %.4f, potential %.4f); linear theory %.4f\n",
+                name.c_str(), e["x"].get<double>(), number_or(e, "energy_density_j_per_m2"), number_or(e, "kinetic_j_per_m2"),
+                number_or(e, "potential_j_per_m2"), number_or(e, "theory_j_per_m2"));
+  if (a.contains("reflection"))
+    std::printf("reflection (two gauges, spacing %.3f wavelengths): Kr = %.3f, incident %.4f m, reflected %.4f m\n",
+                a["reflection"]["spacing_over_wavelength"].get<double>(),
+                a["reflection"]["reflection_coefficient"].get<double>(), a["reflection"]["incident_height_m"].get<double>(),
+                a["reflection"]["reflected_height_m"].get<double>());
+}
+
+}  // namespace
+
+int analyze_main(int argc, char** argv) {
+  std::string dir;
+  WaveAnalysisOptions options;
+  for (int i = 0; i < argc; ++i) {
+    const std::string a = argv[i];
+    try {
+      if (a == "--help" || a == "-h") {
+        analyze_usage(stdout);
+        return 0;
+      } else if ((a == "--spin-up" || a == "--until") && i + 1 < argc) {
+        (a == "--spin-up" ? options.spin_up : options.until) = std::stod(argv[++i]);
+      } else if (!a.empty() && a[0] == '-') {
+        std::fprintf(stderr, "wecopt analyze: unknown option %s (or it needs a value)\n", a.c_str());
+        analyze_usage(stderr);
+        return 2;
+      } else if (dir.empty()) dir = a;
+      else {
+        std::fprintf(stderr, "wecopt analyze: one run directory only (got %s and %s)\n", dir.c_str(), a.c_str());
+        return 2;
+      }
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "wecopt analyze: %s needs a number of seconds\n", a.c_str());
+      return 2;
+    }
+  }
+  if (dir.empty()) {
+    analyze_usage(stderr);
+    return 2;
+  }
+  const std::filesystem::path root(dir);
+  try {
+    std::ifstream in(root / "summary.json");
+    if (!in) throw std::runtime_error("cannot open " + (root / "summary.json").string() + ": run `wecopt sim` first");
+    nlohmann::json summary;
+    in >> summary;
+    const auto series = read_all_series((root / "results.h5").string());
+    const auto analysis = analyze_wave_run(series, summary.at("figures"), options);
+    std::ofstream(root / "analysis.json") << analysis.dump(1) << "\n";
+    print_table(analysis);
+    std::printf("\nwritten to %s\n", (root / "analysis.json").string().c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wecopt analyze: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace wecopt::cli

@@ -1,0 +1,220 @@
+#include "wave_run_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "wecopt/waves/dispersion.hpp"
+#include "wecopt/waves/elevation_analysis.hpp"
+#include "wecopt/waves/jonswap.hpp"
+#include "wecopt/waves/phase_alignment.hpp"
+#include "wecopt/waves/reflection.hpp"
+#include "wecopt/waves/rmse.hpp"
+#include "wecopt/waves/stokes_second_order.hpp"
+#include "wecopt/waves/uniform_record.hpp"
+#include "wecopt/waves/wave_energy.hpp"
+
+namespace wecopt::cli {
+
+namespace {
+
+using nlohmann::json;
+namespace wv = wecopt::waves;
+
+struct Wave {  // the generated wave, from the paddle monitor's figures
+  json spec;
+  bool regular = true;
+  double depth = 0, swl = 0, paddle_x = 0, rho = 1000, g = 9.81;
+  double frequency = 0, group_velocity = 0;
+  wv::RegularWave regular_wave;
+};
+
+Wave wave_of(const json& figures) {
+  if (!figures.contains("paddle") || !figures["paddle"].contains("wave"))
+    throw std::runtime_error("summary.json has no \"paddle\" figures: not a wave-tank run (no \"waves\" section)");
+  Wave w;
+  w.spec = figures["paddle"]["wave"];
+  w.regular = w.spec.at("type") == "regular";
+  w.depth = w.spec.at("depth"), w.swl = w.spec.at("still_water_z"), w.paddle_x = w.spec.at("paddle_x");
+  w.rho = w.spec.at("rho0"), w.g = w.spec.at("g");
+  w.frequency = w.regular ? w.spec.at("frequency_hz").get<double>() : w.spec.at("peak_frequency_hz").get<double>();
+  const double omega = 2 * std::numbers::pi * w.frequency;
+  const double k = wv::wave_number(omega, w.depth, w.g);
+  w.group_velocity = wv::group_velocity(k, w.depth, w.g);
+  if (w.regular)
+    w.regular_wave = wv::RegularWave::from_period(w.spec.at("height"), 1 / w.frequency, w.depth, w.g);
+  return w;
+}
+
+double percent(double value, double reference) { return 100 * (value / reference - 1); }
+
+// Samples of one series inside [from, to], as parallel arrays.
+struct Window {
+  std::vector<double> t, y;
+};
+Window cut(const std::vector<double>& t, const std::vector<double>& y, double from, double to) {
+  Window w;
+  for (std::size_t i = 0; i < t.size() && i < y.size(); ++i)
+    if (t[i] >= from && t[i] <= to) w.t.push_back(t[i]), w.y.push_back(y[i]);
+  return w;
+}
+bool finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+json analyze_gauge(const Window& w, double x, const Wave& wave, double& phase_out) {
+  wv::AnalysisOptions o;
+  o.depth = wave.depth, o.rho = wave.rho, o.g = wave.g;
+  o.max_output_frequency = 6 * wave.frequency;
+  o.min_frequency = 0.3 * wave.frequency;  // above slow set-down drifts
+  json a;
+  if (wave.regular) {
+    const auto record = wv::make_uniform_record(w.t, w.y);
+    phase_out = wv::matching_wave_phase(record, wave.regular_wave, x - wave.paddle_x);
+    const wv::StokesSecondOrder stokes(wave.regular_wave, phase_out);
+    o.theoretical_elevation = [stokes, x, &wave](double t) { return stokes.elevation(x - wave.paddle_x, t); };
+    a = wv::analyze_elevation(w.t, w.y, o);
+    const double f = a["dominant_frequency_hz"], h = a["zero_upcrossing"]["mean_height_m"];
+    const double target = wave.spec["height"];
+    a["theory"] = {{"frequency_hz", wave.frequency},
+                   {"frequency_difference_percent", percent(f, wave.frequency)},
+                   {"height_m", target},
+                   {"height_difference_percent", percent(h, target)},
+                   {"energy_density_j_per_m2", wv::energy_density(target, wave.rho, wave.g)},
+                   {"stokes_phase_rad", phase_out}};
+  } else {
+    o.welch_segment_duration = std::min(w.t.back() - w.t.front(), std::max(8 / wave.frequency, (w.t.back() - w.t.front()) / 4));
+    a = wv::analyze_elevation(w.t, w.y, o);
+    wv::JonswapParameters p;
+    p.peak_frequency = wave.frequency, p.alpha = wave.spec["alpha"], p.gamma = wave.spec["gamma"], p.g = wave.g;
+    const wv::JonswapSpectrum target(p);
+    json density = json::array();
+    for (double f : a["spectral_density"]["frequency_hz"]) density.push_back(target.density(f));
+    a["spectral_density"]["target_density_m2_per_hz"] = density;
+    const double hm0 = a["hm0_m"], fp = a["peak_frequency_hz"], target_hm0 = wave.spec["hm0"];
+    a["theory"] = {{"hm0_m", target_hm0},
+                   {"hm0_difference_percent", percent(hm0, target_hm0)},
+                   {"peak_frequency_hz", wave.frequency},
+                   {"peak_frequency_difference_percent", percent(fp, wave.frequency)}};
+  }
+  a["x"] = x;
+  return a;
+}
+
+json analyze_probe(const std::map<std::string, std::vector<double>>& s, double from, double to, double x, double z,
+                   const Wave& wave, double phase) {
+  const auto u = cut(s.at("time"), s.at("u"), from, to), w = cut(s.at("time"), s.at("w"), from, to);
+  json a = {{"x", x}, {"z", z}, {"samples", u.t.size()}};
+  if (u.t.size() < 8 || !finite(u.y) || !finite(w.y)) {
+    a["note"] = "the probe was dry (NaN) during the analysis window, or the window is too short";
+    return a;
+  }
+  if (!wave.regular || !std::isfinite(phase)) return a;
+  const wv::StokesSecondOrder stokes(wave.regular_wave, phase);
+  std::vector<double> u_theory, w_theory;
+  for (double t : u.t) {
+    const auto v = stokes.velocity(x - wave.paddle_x, z - wave.swl, t);
+    u_theory.push_back(v.x()), w_theory.push_back(v.y());
+  }
+  a["rmse_u_m_per_s"] = wv::rmse(u.y, u_theory);
+  a["rmse_w_m_per_s"] = wv::rmse(w.y, w_theory);
+  a["stokes_amplitude_u_m_per_s"] = *std::max_element(u_theory.begin(), u_theory.end());
+  return a;
+}
+
+json analyze_energy(const std::map<std::string, std::vector<double>>& s, double from, double to, const Wave& wave,
+                    const json& gauges, double x) {
+  double end = to;
+  if (wave.regular) {  // whole periods only: (3.2)'s time mean
+    const double period = 1 / wave.frequency;
+    end = from + std::floor((std::min(to, s.at("time").back()) - from) / period) * period;
+  }
+  json a = {{"x", x}, {"from_s", from}, {"to_s", end}};
+  double sum = 0, ke = 0, pe = 0;
+  int n = 0;
+  const auto& t = s.at("time");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= from && t[i] < end) sum += s.at("energy")[i], ke += s.at("kinetic")[i], pe += s.at("potential")[i], ++n;
+  if (n == 0) {
+    a["note"] = "no samples in the analysis window";
+    return a;
+  }
+  a["energy_density_j_per_m2"] = sum / n;
+  a["kinetic_j_per_m2"] = ke / n;
+  a["potential_j_per_m2"] = pe / n;
+  if (wave.regular) {
+    const double e_theory = wv::energy_density(wave.spec["height"], wave.rho, wave.g);
+    a["theory_j_per_m2"] = e_theory;
+    a["difference_percent"] = percent(sum / n, e_theory);
+  }
+  // Against rho g H^2 / 8 of the height measured at the gauge nearest the window.
+  double best = 1e300;
+  for (const auto& [name, g] : gauges.items())
+    if (std::abs(g["x"].get<double>() - x) < best) {
+      best = std::abs(g["x"].get<double>() - x);
+      const double h = g["zero_upcrossing"]["mean_height_m"];
+      a["from_measured_height_j_per_m2"] = wv::energy_density(h, wave.rho, wave.g);
+      a["measured_height_gauge"] = name;
+    }
+  return a;
+}
+
+}  // namespace
+
+json analyze_wave_run(const RunSeries& series, const json& figures, const WaveAnalysisOptions& options) {
+  const Wave wave = wave_of(figures);
+  double farthest = wave.paddle_x;
+  for (const auto& [name, f] : figures.items())
+    if (f.contains("x")) farthest = std::max(farthest, f["x"].get<double>());
+  const double period = 1 / wave.frequency;
+  const double from = options.spin_up.value_or((farthest - wave.paddle_x) / wave.group_velocity + 3 * period);
+  const double to = options.until.value_or(1e300);
+
+  json out = {{"wave", wave.spec}, {"spin_up_s", from}, {"gauges", json::object()},
+              {"velocity_probes", json::object()}, {"energy_windows", json::object()}};
+  if (options.until) out["until_s"] = to;
+  std::vector<std::pair<double, wv::UniformRecord>> records;  // elevation gauges by x
+  double last_phase = std::nan("");
+  for (const auto& [name, s] : series) {
+    if (!s.count("eta") || !figures.contains(name)) continue;
+    const double x = figures[name].at("x");
+    const auto w = cut(s.at("time"), s.at("eta"), from, to);
+    if (w.t.size() < 16 || !finite(w.y)) {
+      out["gauges"][name] = {{"x", x}, {"note", "fewer than 16 finite samples after the spin-up: run longer or lower --spin-up"}};
+      continue;
+    }
+    out["gauges"][name] = analyze_gauge(w, x, wave, last_phase);
+    records.emplace_back(x, wv::make_uniform_record(w.t, w.y));
+  }
+  for (const auto& [name, s] : series)
+    if (s.count("u") && figures.contains(name) && figures[name].contains("z"))
+      out["velocity_probes"][name] = analyze_probe(s, from, to, figures[name]["x"], figures[name]["z"], wave, last_phase);
+  for (const auto& [name, s] : series)
+    if (s.count("energy") && figures.contains(name))
+      out["energy_windows"][name] = analyze_energy(s, from, to, wave, out["gauges"], figures[name]["x"]);
+
+  if (records.size() >= 2) {  // Goda & Suzuki (1976) between the two gauges nearest the paddle
+    std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    const double spacing = records[1].first - records[0].first;
+    const auto& r1 = records[0].second;
+    const auto& r2 = records[1].second;
+    const std::size_t n = std::min(r1.values.size(), r2.values.size());
+    wv::UniformRecord a = r1, b = r2;
+    a.values.resize(n), b.values.resize(n);
+    const auto rr = wave.regular
+                        ? wv::goda_suzuki_reflection_regular(a, b, spacing, wave.depth, 0, wave.g)
+                        : wv::goda_suzuki_reflection(a, b, spacing, wave.depth,
+                                                     {wave.spec["band_hz"][0], wave.spec["band_hz"][1]}, wave.g);
+    const double wavelength = wave.regular ? wave.regular_wave.wavelength() : wave.spec["peak_wavelength"].get<double>();
+    out["reflection"] = {{"method", "Goda & Suzuki (1976), two gauges"},
+                         {"gauge_x", {records[0].first, records[1].first}},
+                         {"spacing_over_wavelength", spacing / wavelength},
+                         {"incident_height_m", rr.incident_height},
+                         {"reflected_height_m", rr.reflected_height},
+                         {"reflection_coefficient", rr.reflection_coefficient}};
+  }
+  return out;
+}
+
+}  // namespace wecopt::cli
