@@ -4,7 +4,7 @@
 Flap hinged at the bottom of x = 0, depth d = lambda, still-water length
 L = 5 lambda to where the water line meets a 21.8 degree beach (tan = 0.4),
 dx = lambda / 100, an elevation gauge and a one-wavelength energy window
-(3.2) at x = 2 lambda, H = steepness * lambda (the thesis: 1/10).
+(3.2) at x = 2 lambda, a second gauge at 2.25 lambda for the reflection, H = steepness * lambda (the thesis: 1/10).
 
   scripts/make_table31_case.py --wavelength 0.5 > studies/cases/table31_lambda0.50.json
 """
@@ -41,7 +41,10 @@ def table31_case(wavelength, steepness, dx_per_wavelength, periods, allow_breaki
              "solid_side": "right"},
         ],
         "fluid_regions": [{"polygon": [[0, 0], [toe, 0], [length, d], [0, d]]}],
-        "gauges": [{"name": "gauge_2lambda", "kind": "elevation", "x": 2 * lam}],
+        # The second gauge, a quarter wavelength on, gives the reflection
+        # from the beach by the two-gauge method (Goda & Suzuki 1976).
+        "gauges": [{"name": "gauge_2lambda", "kind": "elevation", "x": 2 * lam},
+                   {"name": "gauge_2.25lambda", "kind": "elevation", "x": 2.25 * lam}],
         "waves": {
             "regular": {"height": steepness * lam, "wavelength": lam},
             "energy_windows": [{"name": "energy_2lambda", "x": 2 * lam}],

@@ -1,0 +1,103 @@
+// Short, coarse wave-tank runs for CI (the thesis' resolutions are in
+// docs/validation.md). Each runs the full path: the waves section, the
+// paddle as a moving wall, the SPH scheme with its defaults (the thesis'),
+// the gauge monitor, the results file and the record analysis.
+//
+// Bands, fixed before the first run, and why:
+// - Dominant frequency within 2 % of the paddle's: linear wavemaker theory
+//   makes the wave at the paddle's frequency whatever the resolution; the
+//   record holds about 4 periods after the spin-up, and the analysis' tone
+//   search resolves the frequency far finer than that (tests/waves).
+// - Regular wave height within [0.6, 1.4] of the target: 4 particles per
+//   wave height loses height to numerical dissipation over the travel to
+//   the gauge, the thesis measures +20-25 % at its fine resolution
+//   (Table 3.1), and the beach just past the gauge reflects part of the
+//   wave back onto it.
+// - JONSWAP peak frequency within 20 % of fp: the Welch resolution over the
+//   short record is 1/8 Hz, 12.5 % of fp, and a 30-component sea over a
+//   few peak periods is one noisy realisation. Hm0 within [0.5, 1.5] of
+//   the sea's: the same dissipation and reflection as above, at 3
+//   particles per Hm0.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "tank_case.hpp"
+#include "wecopt/solver/case.hpp"
+#include "wecopt/solver/results_file.hpp"
+#include "wecopt/solver/run.hpp"
+#include "wecopt/solver/wave_tank.hpp"
+#include "wecopt/waves/dispersion.hpp"
+#include "wecopt/waves/elevation_analysis.hpp"
+
+using namespace wecopt;
+
+namespace {
+
+struct GaugeRecord {
+  std::vector<double> t, eta;
+};
+
+GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
+  register_wave_tank();
+  const Case c = parse_case(j);
+  const auto dir = std::filesystem::temp_directory_path() / dir_name;
+  std::filesystem::remove_all(dir);
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.threads = 1;
+  o.checkpoint_interval = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto summary = run_case(c, o);
+  std::printf("%s: %ld steps, %.1f s wall\n", dir_name.c_str(), summary["steps"].get<long>(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  const auto series = read_all_series((dir / "results.h5").string());
+  std::filesystem::remove_all(dir);
+  return {series.at("gauge").at("time"), series.at("gauge").at("eta")};
+}
+
+}  // namespace
+
+TEST(TankRun, RegularWaveHasThePaddleFrequencyAndAboutTheTargetHeight) {
+  const double height = 0.05, period = 0.6;
+  TankShape s;
+  s.end_time = 8 * period;
+  auto j = flap_tank_json(s, {{"regular", {{"height", height}, {"period", period}}},
+                              // 4 per height: coarse on purpose, to fit CI (the default 8 is for studies)
+                              {"min_particles_per_height", 4}});
+  const auto r = run_tank(j, "wecopt_tank_regular");
+  const auto wave = waves::RegularWave::from_period(height, period, s.depth);
+  waves::AnalysisOptions o;
+  // Arrival at the gauge at the group velocity, plus two periods for the ramp.
+  o.spin_up_end = 0.5 / waves::group_velocity(wave.wave_number, s.depth) + 2 * period;
+  o.min_frequency = 0.5 / period;
+  const auto a = waves::analyze_elevation(r.t, r.eta, o);
+  const double f = a["dominant_frequency_hz"], h = a["zero_upcrossing"]["mean_height_m"];
+  std::printf("dominant %.4f Hz (paddle %.4f), mean height %.4f m (target %.4f), %d waves\n", f, 1 / period, h,
+              height, a["zero_upcrossing"]["waves"].get<int>());
+  EXPECT_NEAR(f * period, 1.0, 0.02);
+  EXPECT_GT(h / height, 0.6);
+  EXPECT_LT(h / height, 1.4);
+}
+
+TEST(TankRun, JonswapSeaPeaksAtItsPeakFrequency) {
+  const double fp = 1.0, hm0 = 0.06;
+  TankShape s;
+  s.dx = 0.02;
+  s.end_time = 10;
+  auto j = piston_tank_json(s, {{"irregular",
+                                 {{"peak_frequency", fp}, {"band", {0.6, 2.0}}, {"components", 30}, {"seed", 3},
+                                  {"hm0", hm0}}},
+                                {"min_particles_per_height", 2}});
+  const auto r = run_tank(j, "wecopt_tank_jonswap");
+  waves::AnalysisOptions o;
+  o.spin_up_end = 2.0;  // the peak's arrival at 0.5 m (c_g about 0.7 m/s) and the ramp
+  o.welch_segment_duration = 8.0;
+  const auto a = waves::analyze_elevation(r.t, r.eta, o);
+  const double peak = a["peak_frequency_hz"], h = a["hm0_m"];
+  std::printf("peak %.3f Hz (fp %.3f), Hm0 %.4f m (target %.4f)\n", peak, fp, h, hm0);
+  EXPECT_NEAR(peak / fp, 1.0, 0.2);
+  EXPECT_GT(h / hm0, 0.5);
+  EXPECT_LT(h / hm0, 1.5);
+}
