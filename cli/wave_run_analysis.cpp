@@ -143,6 +143,9 @@ json analyze_energy(const std::map<std::string, std::vector<double>>& s, double 
   a["energy_density_j_per_m2"] = sum / n;
   a["kinetic_j_per_m2"] = ke / n;
   a["potential_j_per_m2"] = pe / n;
+  // Linear progressive waves carry half their energy as kinetic: a check
+  // on the potential part, which depends on the still-water reference.
+  a["twice_kinetic_j_per_m2"] = 2 * ke / n;
   if (wave.regular) {
     const double e_theory = wv::energy_density(wave.spec["height"], wave.rho, wave.g);
     a["theory_j_per_m2"] = e_theory;
