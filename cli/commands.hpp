@@ -14,5 +14,6 @@ int submit_main(int argc, char** argv);
 int status_main(int argc, char** argv);
 int results_main(int argc, char** argv);
 int cancel_main(int argc, char** argv);
+int analyze_main(int argc, char** argv);
 
 }  // namespace wecopt::cli
