@@ -9,5 +9,6 @@ struct Command {
 };
 
 int sim_main(int argc, char** argv);
+int preview_main(int argc, char** argv);
 
 }  // namespace wecopt::cli

@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "commands.hpp"
+#include "wecopt/devices/register_devices.hpp"
 #include "wecopt/server/serve.hpp"
 
 namespace {
@@ -12,6 +13,7 @@ using wecopt::cli::Command;
 
 const Command commands[] = {
     {"sim", "run one case file and write its results", wecopt::cli::sim_main},
+    {"preview", "draw a case's walls and initial particles as an SVG", wecopt::cli::preview_main},
     {"serve", "run the study service: REST API, workers and the web page", wecopt::server::serve_main},
 };
 
@@ -26,6 +28,7 @@ void usage(FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  wecopt::devices::register_devices();  // "device" sections in case files
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;

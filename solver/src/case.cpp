@@ -179,7 +179,16 @@ Case parse_case(const nlohmann::json& j) {
     c.fluid.gamma = f.number("gamma", 7.0, 1.0, 10.0);
   });
   r.object("numerics", false, [&](FieldReader& n) { read_numerics(n, c.numerics); });
-  r.array("fluid_regions", true, [&](FieldReader& f, std::size_t) { read_fluid_region(f, c); });
+  // A section (e.g. "device") may build the geometry itself: walls and
+  // fluid regions are then optional here, and checked once it has run.
+  std::vector<std::pair<std::string, CaseSection>> extra;
+  {
+    std::lock_guard lock(sections_mutex());
+    extra = sections();
+  }
+  bool section_geometry = false;
+  for (const auto& [key, section] : extra) section_geometry = section_geometry || r.has(key);
+  r.array("fluid_regions", !section_geometry, [&](FieldReader& f, std::size_t) { read_fluid_region(f, c); });
   if (r.has("tank")) {
     r.object("tank", true, [&](FieldReader& t) {
       const double length = t.number("length", std::nullopt, 1e-3, 1e5);
@@ -191,24 +200,18 @@ Case parse_case(const nlohmann::json& j) {
       c.walls.push_back(w);
     });
   }
-  r.array("walls", !r.has("tank"), [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
+  r.array("walls", !r.has("tank") && !section_geometry, [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
   if (r.has("domain"))
     r.object("domain", true, [&](FieldReader& d) {
       c.domain_min = d.point("min");
       c.domain_max = d.point("max");
     });
-  if (c.fluid_regions.empty() && !r.has("fluid_regions")) {
-  }
-
-  std::vector<std::pair<std::string, CaseSection>> extra;
-  {
-    std::lock_guard lock(sections_mutex());
-    extra = sections();
-  }
   for (auto& [key, section] : extra)
     if (r.has(key)) r.object(key, true, [&](FieldReader& s) { section(s, c); });
   r.finish();
+  if (errors.empty() && c.fluid_regions.empty())
+    r.fail("fluid_regions", "is empty: a case needs at least one fluid region (or a section that makes them)");
   if (errors.empty()) check_consistency(r, c);
   if (!errors.empty()) throw CaseError(errors);
   return c;
