@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,15 +25,26 @@ class OwcChamberMonitor final : public SeriesMonitor {
   }
 
   void sample(const SimulationView& sim) override {
+    // The chamber's free-surface particles: the topmost fluid particle of
+    // each dx-wide column across the chamber, above the lip. The solver's
+    // neighbour-count flag is not used: next to the chamber walls the wall
+    // particles fill the count, and in a chamber a few particles wide it
+    // flags none.
     const auto& p = sim.particles();
+    const double dx = sim.case_spec().dx;
+    const std::size_t columns =
+        std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((w_.chamber_end_x - w_.chamber_start_x) / dx)));
+    top_.assign(columns, npos);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != ParticleKind::fluid) continue;
+      if (p.x[i] <= w_.chamber_start_x || p.x[i] >= w_.chamber_end_x || p.z[i] <= w_.lip_z) continue;
+      const std::size_t c = std::min(columns - 1, static_cast<std::size_t>((p.x[i] - w_.chamber_start_x) / dx));
+      if (top_[c] == npos || p.z[i] > p.z[top_[c]]) top_[c] = i;
+    }
     double sum = 0;
     std::size_t count = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] != ParticleKind::fluid || !p.free_surface[i]) continue;
-      if (p.x[i] <= w_.chamber_start_x || p.x[i] >= w_.chamber_end_x || p.z[i] <= w_.lip_z) continue;
-      sum += p.w[i];
-      ++count;
-    }
+    for (std::size_t i : top_)
+      if (i != npos) sum += p.w[i], ++count;
     const double v = count ? sum / count : std::numeric_limits<double>::quiet_NaN();
     const double q = w_.pneumatics.air_flux(v);
     series_[0].values.push_back(sim.time());
@@ -78,7 +90,9 @@ class OwcChamberMonitor final : public SeriesMonitor {
     return in;
   }
 
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
   OwcChamberWatch w_;
+  std::vector<std::size_t> top_;  // per column: the topmost particle
   double reference_ = 0;
   bool has_reference_ = false;
 };

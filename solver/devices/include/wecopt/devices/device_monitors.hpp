@@ -14,7 +14,8 @@ namespace wecopt::devices {
 // The OWC chamber: free-surface elevation (the mean of three stations at
 // the chamber's quarter points, relative to t = 0), the mean vertical
 // velocity v(t) of the free-surface particles inside the chamber above the
-// lip, air flux q = w v, pressure (5.4) and pneumatic power p q.
+// lip (the topmost particle of each dx-wide column), air flux q = w v,
+// pressure (5.4) and pneumatic power p q.
 struct OwcChamberWatch {
   double chamber_start_x = 0, chamber_end_x = 0;  // chamber-side face of the front wall, back wall
   double lip_z = 0;
