@@ -3,9 +3,9 @@
 //
 // Case: the chapter 4 flume shortened so the waves reach the ramp sooner
 // (slope from 1.5 m to 4.5 m, flume 8 m), d = 0.82 m, dx = d/15, ramp at
-// 45 degrees, Rc = 0.2 H, piston paddle for H = 0.1 m, T = 0.8 s, 15 s,
-// window [9, 15] s (the wave front travels the 4.5 m at c_g = 0.63 m/s in
-// about 7.2 s).
+// 45 degrees, crest 0.12 m wide (2 dx is 0.109 m), Rc = 0.2 H, piston
+// paddle for H = 0.1 m, T = 0.8 s, 15 s, window [9, 15] s (the wave
+// front travels the 4.5 m at c_g = 0.63 m/s in about 7.2 s).
 //
 // Band and why: q / sqrt(g H^3) in [0.003, 1]. Table 4.1 gives 0.103 (4.3)
 // at 45 degrees. At d/15 the 0.1 m wave is under 2 particles high and loses
@@ -33,7 +33,7 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
   const double H = 0.1, T = 0.8, d = 0.82;
   const auto wave = waves::RegularWave::from_period(H, T, d);
   const double stroke = waves_on ? H / waves::piston_stroke_ratio(wave.kd()) : 0.0;
-  nlohmann::json device = {{"alpha", 45}, {"slope_start_x", 1.5}, {"slope_end_x", 4.5}, {"flume_length", 8.0},
+  nlohmann::json device = {{"alpha", 45}, {"crest_width", 0.12}, {"slope_start_x", 1.5}, {"slope_end_x", 4.5}, {"flume_length", 8.0},
                            {"analysis", {{"start", 9.0}}}};
   if (waves_on)
     device["paddle"] = {{"motion", {{"type", "translation"}, {"amplitude", {stroke / 2, 0}}, {"period", T}}}};
