@@ -4,6 +4,7 @@
 #include <iterator>
 
 #include "commands.hpp"
+#include "wecopt/devices/register_devices.hpp"
 #include "wecopt/server/serve.hpp"
 #include "wecopt/solver/wave_tank.hpp"
 
@@ -14,6 +15,7 @@ using wecopt::cli::Command;
 const Command commands[] = {
     {"sim", "run one case file and write its results", wecopt::cli::sim_main},
     {"analyze", "analyse the wave gauges of a finished run", wecopt::cli::analyze_main},
+    {"preview", "draw a case's walls and initial particles as an SVG", wecopt::cli::preview_main},
     {"serve", "run the study service: REST API, workers and the web page", wecopt::server::serve_main},
     {"run", "run a study here (grid, designs, nlopt, surrogate) and show its results", wecopt::cli::run_main},
     {"submit", "send a study to a service", wecopt::cli::submit_main},
@@ -33,6 +35,7 @@ void usage(FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  wecopt::devices::register_devices();  // "device" sections in case files
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
