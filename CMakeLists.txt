@@ -46,7 +46,7 @@ set(WECOPT_SOLVER_VERSION "${PROJECT_VERSION}+${WECOPT_SOLVER_HASH}")
 message(STATUS "wecopt solver version ${WECOPT_SOLVER_VERSION}")
 
 # Modules, in dependency order. A module that is not there yet is skipped.
-foreach(module solver optimizer db server cli)
+foreach(module solver optimizer db server cli web)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

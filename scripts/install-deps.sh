@@ -8,6 +8,10 @@ packages=(
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev libsqlite3-dev
   libcpp-httplib-dev nlohmann-json3-dev libhdf5-dev
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev libssl-dev
+  # The web page: node runs `npm ci` and its tests (npm comes with
+  # NodeSource's nodejs; on stock Debian also install `npm`), and the
+  # browser test drives Debian's Chromium headless.
+  nodejs chromium
 )
 if [ -n "${WECOPT_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$WECOPT_EXTRA_PACKAGES"

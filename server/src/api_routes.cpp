@@ -21,7 +21,8 @@ std::vector<Route> api_routes() {
                              "queued, running, succeeded, failed or cancelled"};
   return {
       {"GET", "/health", "Liveness, solver version and queue counts", {}, {200}, false, h::health},
-      {"POST", "/studies", "Submit a study: {name, description?, kind?: \"list\", cases: [case, ...]}",
+      {"POST", "/studies",
+       "Submit a study: {name, description?, kind?: \"list\", cases: [case or {case, variables}, ...]}",
        {{"Idempotency-Key", "header", "string",
          "a retried POST with the same key and body returns the first study"}},
        {200, 201, 400, 413, 422}, true, h::create_study},
@@ -60,6 +61,10 @@ std::vector<Route> api_routes() {
       {"GET", "/cases/{id}/artifacts/{name}", "Download a file of a finished case",
        {id, {"name", "path", "string", "file name, e.g. results.h5", true}}, {200, 404}, false,
        h::get_artifact},
+      {"POST", "/preview",
+       "Draw a case before it runs: SVG of its walls, initial particles and gauges "
+       "(the body is one case, checked as a submitted one is)",
+       {}, {200, 400, 413}, true, h::preview, "image/svg+xml"},
   };
 }
 

@@ -26,4 +26,6 @@ void list_snapshots(ApiContext& ctx, const Request& req, Response& res);
 void get_snapshot(ApiContext& ctx, const Request& req, Response& res);
 void get_artifact(ApiContext& ctx, const Request& req, Response& res);
 
+void preview(ApiContext& ctx, const Request& req, Response& res);
+
 }  // namespace wecopt::server::handlers

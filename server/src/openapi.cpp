@@ -49,10 +49,12 @@ nlohmann::json openapi_document(const std::vector<Route>& routes) {
     nlohmann::json responses = nlohmann::json::object();
     for (int s : r.statuses) {
       nlohmann::json resp = {{"description", status_text(s)}};
-      if (s != 204) {
-        const nlohmann::json schema = s >= 400 ? error_schema : nlohmann::json{{"type", "object"}};
-        resp["content"]["application/json"]["schema"] = schema;
-      }
+      if (s >= 400)
+        resp["content"]["application/json"]["schema"] = error_schema;
+      else if (s != 204 && r.success_type == "application/json")
+        resp["content"]["application/json"]["schema"] = {{"type", "object"}};
+      else if (s != 204)
+        resp["content"][r.success_type]["schema"] = {{"type", "string"}};
       responses[std::to_string(s)] = resp;
     }
     responses["401"] = {{"description", status_text(401)}};

@@ -2,7 +2,10 @@
 
 #include <httplib.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <string_view>
 #include <iostream>
 
 #include "wecopt/db/store.hpp"
@@ -67,22 +70,52 @@ int Service::start() {
   return port;
 }
 
-void Service::install_security_and_errors() {
-  if (options_.token) {
-    http_->set_pre_routing_handler([expected = "Bearer " + *options_.token](
-                                       const httplib::Request& req, httplib::Response& res) {
-      const std::string got = req.get_header_value("Authorization");
-      // Compares every byte whatever the first difference, so the time
-      // taken says nothing about the token.
-      unsigned diff = got.size() != expected.size();
-      for (std::size_t i = 0; i < expected.size(); ++i)
-        diff |= static_cast<unsigned>(i < got.size() ? got[i] ^ expected[i] : 1);
-      if (diff == 0) return httplib::Server::HandlerResponse::Unhandled;
-      res.set_header("WWW-Authenticate", "Bearer");
-      reply_json(res, 401, {{"error", "this server needs an Authorization: Bearer <token> header"}});
-      return httplib::Server::HandlerResponse::Handled;
-    });
+namespace {
+
+// cpp-httplib compresses with Brotli at its fixed quality 11 whenever the
+// client accepts "br", as browsers do: measured 4.5 s for the 1.1 MB chart
+// library, against 0.1 s with gzip. The "br" offer is dropped, so browsers
+// get gzip. The request object is the server's own, not const itself.
+void prefer_gzip(const httplib::Request& request) {
+  auto& headers = const_cast<httplib::Request&>(request).headers;
+  for (auto& [name, value] : headers) {
+    const std::string_view wanted = "accept-encoding";
+    if (!std::equal(name.begin(), name.end(), wanted.begin(), wanted.end(), [](char a, char b) {
+          return std::tolower(static_cast<unsigned char>(a)) == b;
+        }))
+      continue;
+    std::string kept;
+    std::size_t start = 0;
+    while (start <= value.size()) {
+      const std::size_t end = std::min(value.find(',', start), value.size());
+      std::string token = value.substr(start, end - start);
+      token.erase(0, token.find_first_not_of(' '));
+      if (!token.empty() && token.rfind("br", 0) != 0) kept += (kept.empty() ? "" : ", ") + token;
+      start = end + 1;
+    }
+    value = kept;
   }
+}
+
+}  // namespace
+
+void Service::install_security_and_errors() {
+  http_->set_pre_routing_handler([token = options_.token](const httplib::Request& req,
+                                                           httplib::Response& res) {
+    prefer_gzip(req);
+    if (!token) return httplib::Server::HandlerResponse::Unhandled;
+    const std::string expected = "Bearer " + *token;
+    const std::string got = req.get_header_value("Authorization");
+    // Compares every byte whatever the first difference, so the time
+    // taken says nothing about the token.
+    unsigned diff = got.size() != expected.size();
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      diff |= static_cast<unsigned>(i < got.size() ? got[i] ^ expected[i] : 1);
+    if (diff == 0) return httplib::Server::HandlerResponse::Unhandled;
+    res.set_header("WWW-Authenticate", "Bearer");
+    reply_json(res, 401, {{"error", "this server needs an Authorization: Bearer <token> header"}});
+    return httplib::Server::HandlerResponse::Handled;
+  });
   http_->set_error_handler([](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;  // a handler's own answer
     if (res.status == 404)

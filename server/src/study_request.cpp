@@ -8,15 +8,46 @@ namespace {
 
 const std::vector<std::string> kinds = {"list"};
 
+// Design variables of one case of a list study: numbers by name, shown
+// by the web page as table columns and heat-map axes.
+nlohmann::json read_variables(const nlohmann::json& v, const std::string& at,
+                              std::vector<FieldError>& errors) {
+  if (!v.is_object()) {
+    errors.push_back({at, "must be an object of numbers by variable name, e.g. {\"depth\": 0.06}"});
+    return nlohmann::json::object();
+  }
+  for (const auto& [name, value] : v.items()) {
+    if (name.empty() || name.size() > 64)
+      errors.push_back({at + "/" + name, "variable names must be 1 to 64 characters"});
+    else if (!value.is_number())
+      errors.push_back({at + "/" + name, "must be a number"});
+  }
+  return v;
+}
+
+// A case is either a case object, or {"case": case object, "variables": {...}}.
 db::NewCase read_case(const nlohmann::json& j, std::size_t i, std::vector<FieldError>& errors) {
-  const std::string at = "/cases/" + std::to_string(i);
+  std::string at = "/cases/" + std::to_string(i);
   if (!j.is_object()) {
     errors.push_back({at, "must be a case object (see studies/cases/*.json)"});
     return {};
   }
+  db::NewCase out;
+  const nlohmann::json* case_json = &j;
+  if (j.contains("case")) {
+    for (const auto& [key, value] : j.items())
+      if (key != "case" && key != "variables")
+        errors.push_back({at + "/" + key, "is not allowed next to \"case\" (allowed: case, variables)"});
+    if (j.contains("variables")) out.variables = read_variables(j["variables"], at + "/variables", errors);
+    case_json = &j["case"];
+    at += "/case";
+    if (!case_json->is_object()) {
+      errors.push_back({at, "must be a case object (see studies/cases/*.json)"});
+      return {};
+    }
+  }
   try {
-    const Case c = parse_case(j);
-    db::NewCase out;
+    const Case c = parse_case(*case_json);
     out.name = c.name;
     out.case_json = c.canonical;
     out.case_hash = canonical_hash(c.canonical);

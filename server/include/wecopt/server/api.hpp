@@ -47,6 +47,7 @@ struct Route {
   std::vector<int> statuses;  // every status the handler can answer
   bool takes_json_body = false;
   std::function<void(ApiContext&, const httplib::Request&, httplib::Response&)> handler;
+  std::string success_type = "application/json";  // media type of 2xx answers
 };
 
 constexpr const char* api_prefix = "/api/v1";

@@ -1,0 +1,55 @@
+// The service's JSON API under /api/v1 (docs/service.md). Every failure
+// becomes an ApiError carrying the server's summary and its field errors.
+
+export const API = '/api/v1';
+
+export class ApiError extends Error {
+  constructor(status, body) {
+    super(body?.error ?? `HTTP ${status}`);
+    this.status = status;
+    this.errors = Array.isArray(body?.errors) ? body.errors : [];
+  }
+}
+
+async function answer(res) {
+  const text = await res.text();
+  let body = null;
+  try {
+    body = text ? JSON.parse(text) : null;
+  } catch {
+    body = { error: text.slice(0, 200) };
+  }
+  if (!res.ok) throw new ApiError(res.status, body);
+  return body;
+}
+
+export async function getJson(path, params = {}) {
+  const query = new URLSearchParams();
+  for (const [k, v] of Object.entries(params)) if (v !== undefined && v !== null && v !== '') query.set(k, v);
+  const q = query.toString();
+  return answer(await fetch(`${API}${path}${q ? `?${q}` : ''}`, { headers: { Accept: 'application/json' } }));
+}
+
+export async function postJson(path, body, headers = {}) {
+  return answer(
+    await fetch(`${API}${path}`, {
+      method: 'POST',
+      headers: { 'Content-Type': 'application/json', Accept: 'application/json', ...headers },
+      body: JSON.stringify(body),
+    }),
+  );
+}
+
+// POST /preview answers an SVG document, or a 400 with field errors.
+export async function previewSvg(caseJson) {
+  const res = await fetch(`${API}/preview`, {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify(caseJson),
+  });
+  if (res.ok) return res.text();
+  return answer(res);
+}
+
+export const studyUrl = (id) => `study.html?id=${encodeURIComponent(id)}`;
+export const caseUrl = (id) => `case.html?id=${encodeURIComponent(id)}`;

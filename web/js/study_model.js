@@ -1,0 +1,152 @@
+// What the pages need from a study's JSON, read so that fields the server
+// does not send yet (device, method, objective, best, history, sea states:
+// the study schema of docs/optimizer.md) are simply absent, never an error.
+
+const OPTIMISERS = new Set(['nlopt', 'surrogate']);
+
+const spec = (study) => study?.spec ?? {};
+
+export function studyDevice(study) {
+  return study?.device ?? spec(study).device ?? null;
+}
+
+export function studyMethod(study) {
+  const m = study?.method ?? spec(study).method;
+  if (typeof m === 'string') return m;
+  return m?.kind ?? study?.kind ?? null;
+}
+
+export const isOptimisation = (study) => OPTIMISERS.has(studyMethod(study));
+
+// {figure, sense} when the study names its objective, else null.
+export function studyObjective(study) {
+  const o = study?.objective ?? spec(study).objective;
+  if (!o || typeof o.figure !== 'string') return null;
+  return { figure: o.figure, sense: o.sense === 'minimise' ? 'minimise' : 'maximise' };
+}
+
+export function studySeaStates(study) {
+  const s = study?.sea_states ?? spec(study).sea_states;
+  return Array.isArray(s) ? s : [];
+}
+
+// The sea state a case was run at: its index, or null for a study of one.
+export function caseSeaState(c) {
+  const s = c?.sea_state ?? c?.sea_state_index ?? c?.variables?.sea_state;
+  return Number.isInteger(s) ? s : null;
+}
+
+// Design variable names: the study's own list, else those its cases carry.
+export function variableNames(study, cases = study?.cases ?? []) {
+  const declared = study?.variables ?? spec(study).variables;
+  if (Array.isArray(declared) && declared.length) return declared.map((v) => v.name);
+  const names = new Set();
+  for (const c of cases) for (const k of Object.keys(c.variables ?? {})) if (k !== 'sea_state') names.add(k);
+  return [...names];
+}
+
+// Every numeric figure of merit any case reports, in a stable order.
+export function figureNames(cases) {
+  const names = new Set();
+  for (const c of cases)
+    for (const [k, v] of Object.entries(c.results ?? {})) if (typeof v === 'number') names.add(k);
+  return [...names].sort();
+}
+
+// Results are flattened as `monitor.figure`; an objective may name the
+// figure alone ("EEI") or in full ("owc.EEI").
+export function figureKey(figures, figure) {
+  if (!figure) return null;
+  if (figures.includes(figure)) return figure;
+  return figures.find((f) => f.endsWith(`.${figure}`)) ?? null;
+}
+
+export function figureValue(c, key) {
+  const v = c?.results?.[key];
+  return typeof v === 'number' && Number.isFinite(v) ? v : null;
+}
+
+const better = (sense) => (a, b) => (sense === 'minimise' ? a < b : a > b);
+
+// The succeeded case with the best value of `key`, or null.
+export function bestCase(cases, key, sense = 'maximise') {
+  const isBetter = better(sense);
+  let best = null;
+  for (const c of cases) {
+    const v = figureValue(c, key);
+    if (v === null || c.state !== 'succeeded') continue;
+    if (!best || isBetter(v, figureValue(best, key))) best = c;
+  }
+  return best;
+}
+
+// Each evaluation in order and the best so far: the study's own history
+// when the server sends one, else the cases in submission order.
+export function convergence(study, cases, key, sense = 'maximise') {
+  if (Array.isArray(study?.history) && study.history.length) {
+    return study.history.map((h, i) => ({
+      evaluation: i + 1,
+      value: Number.isFinite(h.objective) ? h.objective : null,
+      best: Number.isFinite(h.best_so_far) ? h.best_so_far : null,
+    }));
+  }
+  const isBetter = better(sense);
+  const ordered = [...cases].filter((c) => c.state === 'succeeded').sort((a, b) => a.position - b.position);
+  let best = null;
+  return ordered.map((c, i) => {
+    const value = figureValue(c, key);
+    if (value !== null && (best === null || isBetter(value, best))) best = value;
+    return { evaluation: i + 1, value, best, caseId: c.id };
+  });
+}
+
+// The cases as a full grid over two variables, one grid per sea state:
+// {xs, ys, groups: [{seaState, cells: [[xi, yi, value, case]]}]}, or null
+// when the variables are not two or their values do not form a grid.
+export function grid2d(cases, names, key) {
+  if (names.length !== 2) return null;
+  const [a, b] = names;
+  const xs = new Set(), ys = new Set();
+  for (const c of cases) {
+    const x = c.variables?.[a], y = c.variables?.[b];
+    if (typeof x !== 'number' || typeof y !== 'number') return null;
+    xs.add(x);
+    ys.add(y);
+  }
+  const xList = [...xs].sort((p, q) => p - q), yList = [...ys].sort((p, q) => p - q);
+  if (xList.length < 2 || yList.length < 2) return null;
+  const bySea = new Map();
+  for (const c of cases) {
+    const s = caseSeaState(c);
+    if (!bySea.has(s)) bySea.set(s, new Map());
+    const cellKey = `${c.variables[a]}|${c.variables[b]}`;
+    if (bySea.get(s).has(cellKey)) return null;  // two cases on one point: not a grid
+    bySea.get(s).set(cellKey, c);
+  }
+  const groups = [...bySea.entries()]
+    .sort(([s], [t]) => (s ?? -1) - (t ?? -1))
+    .map(([seaState, cells]) => ({
+      seaState,
+      cells: [...cells.values()].map((c) => [
+        xList.indexOf(c.variables[a]),
+        yList.indexOf(c.variables[b]),
+        figureValue(c, key),
+        c,
+      ]),
+    }));
+  return { x: a, y: b, xs: xList, ys: yList, groups };
+}
+
+export function countsOf(study) {
+  const n = study?.counts ?? {};
+  const total = n.total ?? 0;
+  const done = (n.succeeded ?? 0) + (n.failed ?? 0) + (n.cancelled ?? 0);
+  return { ...n, total, done };
+}
+
+// The best objective a study reports in its summary, when it does.
+export function studyBestObjective(study) {
+  const b = study?.best;
+  if (b && Number.isFinite(b.objective)) return b.objective;
+  return Number.isFinite(study?.best_objective) ? study.best_objective : null;
+}

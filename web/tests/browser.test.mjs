@@ -1,0 +1,230 @@
+// The web page in Debian's Chromium, headless, against the real server on
+// loopback: the form (bad value -> the server's message next to the field,
+// then a 2 x 2 grid submitted), the list and its advancing progress, the
+// study's table, heat map and CSV, and the case's series, spectrum and
+// particles. Screenshots go to --out; so does the load time of a study of
+// 100 cases (load-time.json).
+//
+//   node web/tests/browser.test.mjs --wecopt build/cli/wecopt --out build/web-screenshots
+import { chromium } from 'playwright-core';
+import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { parseArgs } from 'node:util';
+import { startServer, tinyTank } from './serve.mjs';
+
+const { values: opt } = parseArgs({
+  options: {
+    wecopt: { type: 'string' },
+    out: { type: 'string', default: 'web-screenshots' },
+    chromium: { type: 'string', default: '/usr/bin/chromium' },
+    'load-cases': { type: 'string', default: '100' },
+  },
+});
+if (!opt.wecopt) {
+  console.error('usage: node browser.test.mjs --wecopt PATH/TO/wecopt [--out DIR] [--chromium PATH]');
+  process.exit(2);
+}
+mkdirSync(opt.out, { recursive: true });
+
+const failures = [];
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures.push(what);
+  return ok;
+}
+const shot = (page, name) => page.screenshot({ path: join(opt.out, `${name}.png`), fullPage: true });
+
+const profile = mkdtempSync(join(tmpdir(), 'wecopt-chromium-'));
+const server = await startServer(opt.wecopt, { workers: 1 });
+// A fresh profile folder each run: Playwright passes it as --user-data-dir.
+const context = await chromium.launchPersistentContext(profile, {
+  executablePath: opt.chromium,
+  headless: true,
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  viewport: { width: 1280, height: 800 },
+  acceptDownloads: true,
+});
+const page = context.pages()[0] ?? await context.newPage();
+const consoleErrors = [];
+page.on('pageerror', (e) => consoleErrors.push(String(e)));
+// The form's bad value is answered 400 on purpose; Chromium logs that.
+page.on('console', (m) => m.type() === 'error' && !m.text().includes('status of 400') && consoleErrors.push(m.text()));
+// Nothing but the server: any other request is a page that needs a network.
+const offsite = [];
+await context.route('**/*', (route) => {
+  const url = new URL(route.request().url());
+  if (url.origin === server.url || url.protocol === 'blob:' || url.protocol === 'data:') return route.continue();
+  offsite.push(url.href);
+  return route.abort();
+});
+
+async function step(name, body) {
+  try {
+    await body();
+  } catch (e) {
+    check(false, `${name}: ${e.message.split('\n')[0]}`);
+    await shot(page, `failed-${name.replace(/\W+/g, '-')}`).catch(() => {});
+  }
+}
+
+let studyId = null;
+await step('form', async () => {
+  await page.goto(`${server.url}/new.html`);
+  await page.fill('#study-name', 'browser grid');
+  await page.fill('#param-length', '0.2');
+  await page.fill('#param-height', '0.1');
+  await page.fill('#param-depth', '0.06');
+  // 0.5 s of simulated time: about 2 s of wall time a case, so the list
+  // can watch one worker take the four cases in turn.
+  await page.fill('#param-end_time', '0.5');
+  await page.fill('#param-output_interval', '0.05');
+  await page.fill('#param-sample_interval', '0.005');
+  await page.fill('#param-dx', '50');
+  const answer = page.waitForResponse((r) => r.url().endsWith('/api/v1/studies') && r.request().method() === 'POST');
+  await page.click('#submit');
+  const body = await (await answer).json();
+  const dxError = body.errors.find((e) => e.field.endsWith('/dx'));
+  check(dxError !== undefined, `the server names /dx for dx = 50 (${JSON.stringify(body.errors)})`);
+  await page.waitForFunction(() => document.getElementById('param-dx-error').textContent !== '');
+  const shown = await page.textContent('#param-dx-error');
+  check(dxError && shown.includes(dxError.message), `the server's message is next to dx: "${shown}"`);
+  check(await page.getAttribute('#param-dx', 'aria-invalid') === 'true', 'dx is marked invalid');
+  await shot(page, 'form-bad-dx');
+
+  await page.fill('#param-dx', '0.01');
+  await page.selectOption('#method-kind', 'grid');
+  await page.selectOption('#grid-var-0', 'length');
+  await page.fill('#grid-levels-0', '0.2, 0.25');
+  await page.click('#add-variable');
+  await page.selectOption('#grid-var-1', 'depth');
+  await page.fill('#grid-levels-1', '0.05, 0.07');
+  check((await page.textContent('#design-count')) === '4 cases', 'the grid makes 4 cases');
+  await page.click('#preview-button');
+  await page.waitForSelector('#preview-image', { timeout: 10000 });
+  const width = await page.$eval('#preview-image', (img) => img.complete && img.naturalWidth);
+  check(width > 0, `the geometry preview draws (${width} px wide)`);
+  await shot(page, 'form-grid-preview');
+  await page.click('#submit');
+  await page.waitForURL(/study\.html\?id=\d+/, { timeout: 10000 });
+  studyId = Number(new URL(page.url()).searchParams.get('id'));
+  check(studyId > 0, `the form submitted study ${studyId}`);
+});
+
+await step('list', async () => {
+  await page.goto(`${server.url}/index.html`);
+  const row = `tr[data-study-id="${studyId}"]`;
+  await page.waitForSelector(row, { timeout: 5000 });
+  check((await page.textContent(`${row} th`)).includes('browser grid'), 'the list shows the study');
+  const progress = () => page.$eval(`${row} progress`, (p) => Number(p.value)).catch(() => -1);
+  const first = await progress();
+  await shot(page, 'list-running');
+  // Polling (updated_after) must move the bar without a reload.
+  const deadline = Date.now() + 60000;
+  let last = first;
+  while (Date.now() < deadline && last < 100) {
+    await page.waitForTimeout(250);
+    last = await progress();
+  }
+  check(last > first && last === 100, `progress advanced from ${first}% to ${last}% by polling`);
+  await page.waitForSelector(`${row}[data-state="succeeded"]`, { timeout: 10000 });
+  await shot(page, 'list-finished');
+});
+
+let bestCaseHref = null;
+await step('study', async () => {
+  await page.goto(`${server.url}/study.html?id=${studyId}`);
+  await page.waitForFunction(() => document.body.dataset.casesLoaded === '4');
+  check(await page.$$eval('#results tbody tr', (r) => r.length) === 4, 'the table has 4 rows');
+  await page.selectOption('#figure', 'surface_mid.still_water_z');
+  await page.waitForFunction(() => document.getElementById('heatmap-0')?.dataset.drawn === '4', null, { timeout: 10000 })
+    .then(() => check(true, 'the heat map draws 4 cells'))
+    .catch(async () => {
+      const note = await page.textContent('#heatmaps');
+      check(false, `no heat map: ${note}`);
+    });
+  const headers = await page.$$eval('#results thead th', (t) => t.map((x) => x.textContent));
+  check(headers.includes('length') && headers.includes('depth'), `variables are columns (${headers.join(', ')})`);
+  // Best water level: the deepest tank, depth 0.07.
+  const bestDepth = await page.$eval('#results tr.best', (tr) => tr.textContent);
+  check(bestDepth.includes('0.07'), `the best design (largest still_water_z) is highlighted: ${bestDepth}`);
+  const depthColumn = headers.indexOf('depth') + 1;
+  await page.click(`#results thead th:nth-child(${depthColumn}) button`);
+  const sorted = await page.$$eval(`#results tbody tr > :nth-child(${depthColumn})`, (t) => t.map((x) => Number(x.textContent)));
+  check(sorted.every((v, i) => i === 0 || sorted[i - 1] <= v), `sorting by depth orders the rows (${sorted})`);
+  const download = page.waitForEvent('download');
+  await page.click('#csv');
+  const csv = readFileSync(await (await download).path(), 'utf8').trim().split('\n');
+  check(csv.length === 5 && csv[0].includes('depth'), `the CSV has a header and 4 rows (${csv.length} lines)`);
+  await shot(page, 'study');
+  bestCaseHref = await page.getAttribute('#best-design a', 'href');
+});
+
+await step('case', async () => {
+  await page.goto(`${server.url}/${bestCaseHref}`);
+  await page.waitForFunction(() => document.body.dataset.resultsShown === 'true', null, { timeout: 15000 });
+  const series = await page.$$eval('#series .chart', (c) => c.map((x) => [x.dataset.series, Number(x.dataset.drawn ?? 0)]));
+  check(series.length >= 2 && series.every(([, n]) => n > 0), `every series is plotted (${JSON.stringify(series)})`);
+  const particles = Number(await page.getAttribute('#particles', 'data-drawn'));
+  check(particles > 100, `the particle view draws ${particles} particles`);
+  await page.waitForFunction(() => Number(document.getElementById('spectrum').dataset.drawn) > 0, null, { timeout: 5000 });
+  check(true, 'the spectrum draws');
+  await page.selectOption('#particle-field', 'p');
+  await page.$eval('#snapshot-slider', (s) => { s.value = '0'; s.dispatchEvent(new Event('input')); });
+  await page.waitForFunction(() => document.getElementById('snapshot-time').value.includes('1 of'));
+  await shot(page, 'case');
+});
+
+await step('narrow', async () => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  for (const [name, path] of [['narrow-list', 'index.html'], ['narrow-study', `study.html?id=${studyId}`], ['narrow-form', 'new.html']]) {
+    await page.goto(`${server.url}/${path}`);
+    await page.waitForLoadState('networkidle');
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    check(overflow <= 0, `${name}: no sideways scrolling of the page (${overflow} px)`);
+    await shot(page, name);
+  }
+  await page.setViewportSize({ width: 1280, height: 800 });
+});
+
+await step('load time', async () => {
+  const n = Number(opt['load-cases']);
+  const side = Math.ceil(Math.sqrt(n));
+  const cases = [];
+  for (let i = 0; i < n; i++) {
+    const length = 0.2 + 0.01 * (i % side), depth = 0.04 + 0.004 * Math.floor(i / side);
+    cases.push({ case: tinyTank(`load ${i}`, { length, depth, endTime: 0.01 }), variables: { length, depth } });
+  }
+  const r = await server.api('POST', '/studies', { name: `${n} cases`, cases });
+  check(r.status === 201, `a study of ${n} cases is accepted (${r.status})`);
+  const id = r.body.id;
+  const until = Date.now() + 240000;
+  for (;;) {
+    const s = await server.api('GET', `/studies/${id}`);
+    if (!['queued', 'running'].includes(s.body.state) || Date.now() > until) break;
+    await new Promise((res) => setTimeout(res, 500));
+  }
+  const times = [];
+  for (let i = 0; i < 3; i++) {
+    await page.goto(`${server.url}/study.html?id=${id}`);
+    await page.waitForFunction((k) => document.body.dataset.casesLoaded === String(k)
+      && Number(document.getElementById('heatmap-0')?.dataset.drawn) === k, n, { timeout: 20000 });
+    times.push(await page.evaluate(() => performance.now()));
+  }
+  times.sort((a, b) => a - b);
+  const result = { cases: n, runs_ms: times.map((t) => Math.round(t)), median_ms: Math.round(times[1]),
+    what: 'navigation start to table and heat map drawn, 1280x800, headless Chromium, loopback' };
+  writeFileSync(join(opt.out, 'load-time.json'), `${JSON.stringify(result, null, 2)}\n`);
+  console.log(`load time of a study of ${n} cases: median ${result.median_ms} ms (${result.runs_ms.join(', ')})`);
+  await shot(page, 'study-100-cases');
+});
+
+check(consoleErrors.length === 0, `no errors in the page console (${consoleErrors.join(' | ')})`);
+check(offsite.length === 0, `no request left the server (${offsite.join(', ')})`);
+
+await context.close();
+await server.stop();
+rmSync(profile, { recursive: true, force: true });
+console.log(failures.length ? `\n${failures.length} check(s) failed` : '\nall browser checks passed');
+process.exit(failures.length ? 1 : 0);
