@@ -10,9 +10,9 @@ export class Poller {
     Object.assign(this, { fetchChanges, onChanges, isActive, onError, fastMs, slowMs });
     this.cursor = null;
     this.timer = null;
-    this.stopped = false;
+    this.stopped = true;
     document.addEventListener('visibilitychange', () => {
-      if (!document.hidden && !this.stopped) this.schedule(0);
+      if (!document.hidden && !this.stopped && this.cursor !== null) this.schedule(0);
     });
   }
 

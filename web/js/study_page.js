@@ -3,7 +3,6 @@
 // optimisations, the best design, and cancel.
 import { caseUrl, getJson, postJson } from './api.js';
 import { Poller } from './poller.js';
-import { convergencePlot, designSpace, heatMap } from './charts.js';
 import { ResultsTable } from './results_table.js';
 import {
   bestCase, convergence, countsOf, figureKey, figureNames, grid2d, isOptimisation,
@@ -12,17 +11,21 @@ import {
 import { dateTime, el, number, progressBar, queryParam, showError, stateBadge } from './format.js';
 
 const $ = (id) => document.getElementById(id);
+// The chart library (1.1 MB) loads while the study is fetched and its table drawn.
+const charts = import('./charts.js');
 const id = queryParam('id');
 const cases = new Map();
 let study = null;
 const table = new ResultsTable($('results'));
-let chosen = { figure: null, sense: null };  // the user's choice, when the study names no objective
+// The user's choice of figure and sense, kept in the address so a reload or
+// a shared link shows the same plots.
+const chosen = { figure: queryParam('figure'), sense: queryParam('sense') };
 
 const active = () => study && (study.state === 'queued' || study.state === 'running');
 
 function objective(figures) {
   const named = studyObjective(study);
-  const key = chosen.figure ?? figureKey(figures, named?.figure) ?? figures[0] ?? null;
+  const key = (figures.includes(chosen.figure) ? chosen.figure : null) ?? figureKey(figures, named?.figure) ?? figures[0] ?? null;
   return { key, sense: chosen.sense ?? named?.sense ?? 'maximise', named };
 }
 
@@ -105,7 +108,7 @@ function renderHeatMaps(list, names, key, bestId) {
   box.replaceChildren(...grid.groups.map((g, i) => {
     const chart = el('div', { class: 'chart heatmap', id: `heatmap-${i}` });
     const title = seaStateTitle(g.seaState);
-    queueMicrotask(() => heatMap(chart, { ...grid, cells: g.cells }, { figure: key, bestId, onPick: open }));
+    charts.then(({ heatMap }) => heatMap(chart, { ...grid, cells: g.cells }, { figure: key, bestId, onPick: open }));
     return el('figure', {}, el('figcaption', {}, `${key} over ${grid.x} and ${grid.y}${title ? `, ${title}` : ''}`), chart);
   }));
 }
@@ -113,13 +116,16 @@ function renderHeatMaps(list, names, key, bestId) {
 function renderOptimisation(list, names, key, sense, bestId) {
   const optimising = isOptimisation(study) || Array.isArray(study.history);
   $('convergence-block').hidden = !optimising || !key;
-  if (optimising && key) convergencePlot($('convergence'), convergence(study, list, key, sense), { figure: key, sense });
+  if (optimising && key) {
+    const points = convergence(study, list, key, sense);
+    charts.then(({ convergencePlot }) => convergencePlot($('convergence'), points, { figure: key, sense }));
+  }
   const scatter = names.length >= 2 && key && (optimising || !grid2d(list, names, key));
   $('design-space-block').hidden = !scatter;
   if (scatter) {
     $('design-space-title').textContent = `Evaluated designs over ${names[0]} and ${names[1]}`;
-    designSpace($('design-space'), list, { x: names[0], y: names[1], key, figure: key, bestId,
-      onPick: (caseId) => { location.href = caseUrl(caseId); } });
+    charts.then(({ designSpace }) => designSpace($('design-space'), list, { x: names[0], y: names[1], key,
+      figure: key, bestId, onPick: (caseId) => { location.href = caseUrl(caseId); } }));
   }
 }
 
@@ -133,9 +139,9 @@ function render() {
   renderRunning(list);
   renderFigureChoice(figures, key, sense);
   renderBest(best, key);
+  table.render(list, { variables: names, figures, bestId: best?.id });
   renderHeatMaps(list, names, key, best?.id);
   renderOptimisation(list, names, key, sense, best?.id);
-  table.render(list, { variables: names, figures, bestId: best?.id });
   document.body.dataset.casesLoaded = String(list.length);
 }
 
@@ -174,8 +180,16 @@ const poller = new Poller({
   onError: (e) => showError($('study-error'), e),
 });
 
-$('figure').addEventListener('change', (e) => { chosen.figure = e.target.value || null; render(); });
-$('sense').addEventListener('change', (e) => { chosen.sense = e.target.value; render(); });
+function choose(name, value) {
+  chosen[name] = value || null;
+  const url = new URL(location.href);
+  if (value) url.searchParams.set(name, value);
+  else url.searchParams.delete(name);
+  history.replaceState(null, '', url);
+  render();
+}
+$('figure').addEventListener('change', (e) => choose('figure', e.target.value));
+$('sense').addEventListener('change', (e) => choose('sense', e.target.value));
 $('cancel').addEventListener('click', async () => {
   if (!confirm(`Cancel study "${study.name}"? Queued cases will not run and running ones stop.`)) return;
   try {
