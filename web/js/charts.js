@@ -17,7 +17,10 @@ function chartIn(container, label) {
 }
 
 function drawn(container, chart, points) {
-  chart.on('finished', () => { container.dataset.drawn = String(points); });
+  chart.on('finished', () => {
+    if (container.dataset.drawn !== String(points)) performance.mark(`chart-drawn:${container.id}`);
+    container.dataset.drawn = String(points);
+  });
 }
 
 const axisName = (name, unit) => (unit ? `${name} (${unit})` : name);

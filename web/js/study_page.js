@@ -143,6 +143,8 @@ function render() {
   renderHeatMaps(list, names, key, best?.id);
   renderOptimisation(list, names, key, sense, best?.id);
   document.body.dataset.casesLoaded = String(list.length);
+  // User Timing marks: how long the page takes to be useful (web/tests).
+  if (!performance.getEntriesByName('study-table-drawn').length) performance.mark('study-table-drawn');
 }
 
 function absorb(answer) {

@@ -8,7 +8,7 @@
 //   node web/tests/browser.test.mjs --wecopt build/cli/wecopt --out build/web-screenshots
 import { chromium } from 'playwright-core';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { loadavg, tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { parseArgs } from 'node:util';
 import { startServer, tinyTank } from './serve.mjs';
@@ -188,6 +188,17 @@ await step('narrow', async () => {
   await page.setViewportSize({ width: 1280, height: 800 });
 });
 
+await step('cancel', async () => {
+  // Long enough (20 s of simulated time) that it is still running when cancelled.
+  const r = await server.api('POST', '/studies', { name: 'to cancel', cases: [tinyTank('long', { endTime: 20 })] });
+  await page.goto(`${server.url}/study.html?id=${r.body.id}`);
+  await page.waitForSelector('#cancel:not([hidden])', { timeout: 5000 });
+  page.once('dialog', (d) => d.accept());
+  await page.click('#cancel');
+  await page.waitForFunction(() => document.querySelector('#study-state .state')?.textContent === 'cancelled', null, { timeout: 10000 });
+  check(await page.isHidden('#cancel'), 'cancel stops the study and the button goes away');
+});
+
 await step('load time', async () => {
   const n = Number(opt['load-cases']);
   const side = Math.ceil(Math.sqrt(n));
@@ -210,13 +221,20 @@ await step('load time', async () => {
     await page.goto(`${server.url}/study.html?id=${id}`);
     await page.waitForFunction((k) => document.body.dataset.casesLoaded === String(k)
       && Number(document.getElementById('heatmap-0')?.dataset.drawn) === k, n, { timeout: 20000 });
-    times.push(await page.evaluate(() => performance.now()));
+    times.push(await page.evaluate(() => {
+      const at = (name) => Math.round(performance.getEntriesByName(name)[0]?.startTime ?? NaN);
+      const api = performance.getEntriesByType('resource').find((e) => /\/api\/v1\/studies\/\d+$/.test(e.name));
+      return { total: Math.round(performance.now()), study_json: Math.round(api?.responseEnd ?? NaN),
+        table: at('study-table-drawn'), heat_map: at('chart-drawn:heatmap-0') };
+    }));
   }
-  times.sort((a, b) => a - b);
-  const result = { cases: n, runs_ms: times.map((t) => Math.round(t)), median_ms: Math.round(times[1]),
-    what: 'navigation start to table and heat map drawn, 1280x800, headless Chromium, loopback' };
+  times.sort((a, b) => a.heat_map - b.heat_map);
+  const [load] = loadavg();
+  const result = { cases: n, runs_ms: times, median_heat_map_ms: times[1].heat_map, median_table_ms: times[1].table,
+    machine_load_average: Number(load.toFixed(1)),
+    what: 'ms from navigation start: study JSON received, table drawn, heat map drawn; 1280x800, headless Chromium, loopback' };
   writeFileSync(join(opt.out, 'load-time.json'), `${JSON.stringify(result, null, 2)}\n`);
-  console.log(`load time of a study of ${n} cases: median ${result.median_ms} ms (${result.runs_ms.join(', ')})`);
+  console.log(`load time of a study of ${n} cases: table ${result.median_table_ms} ms, heat map ${result.median_heat_map_ms} ms (median of 3; load average ${result.machine_load_average})`);
   await shot(page, 'study-100-cases');
 });
 
