@@ -49,6 +49,49 @@ TEST_F(PreviewAndVariables, PreviewOfABadCaseNamesTheFieldAndItsRange) {
   EXPECT_EQ(junk->status, 400);
 }
 
+nlohmann::json tank_study(nlohmann::json depth_levels) {
+  return {{"name", "tank"},
+          {"device", "tank"},
+          {"fixed", {{"end_time", 0.05}}},
+          {"sea_states", {{{"kind", "regular"}, {"H", 0.01}, {"T", 1}}}},
+          {"variables", {{{"name", "depth"}, {"levels", depth_levels}},
+                         {{"name", "length"}, {"levels", {0.2, 0.3}}}}},
+          {"objective", {{"figure", "bottom_pressure"}}},
+          {"resolution", {{"dx", 0.1}}},
+          {"method", {{"kind", "grid"}}}};
+}
+
+TEST_F(PreviewAndVariables, DevicesListTheirVariablesWithRangesAndFigures) {
+  const auto body = get_json(c, "/api/v1/devices");
+  const nlohmann::json* tank = nullptr;
+  for (const auto& d : body["devices"])
+    if (d["kind"] == "tank") tank = &d;
+  ASSERT_NE(tank, nullptr) << body.dump(2);
+  // The calm tank's ranges, as docs/studies.md lists them.
+  bool depth = false, pressure = false;
+  for (const auto& v : (*tank)["variables"])
+    depth = depth || (v["name"] == "depth" && v["min"] == 0.02 && v["max"] == 5.0 && v["unit"] == "m");
+  for (const auto& f : (*tank)["figures"]) pressure = pressure || f["name"] == "bottom_pressure";
+  EXPECT_TRUE(depth) << tank->dump(2);
+  EXPECT_TRUE(pressure) << tank->dump(2);
+}
+
+TEST_F(PreviewAndVariables, PreviewOfAStudyDrawsItsFirstDesign) {
+  auto r = c.Post("/api/v1/preview", tank_study({0.1, 0.15}).dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  // The first design is depth 0.1 m at dx = 0.1 x depth: the tank's name says so.
+  EXPECT_NE(r->body.find("tank depth=0.1 length=0.2 dx=0.01"), std::string::npos) << r->body.substr(0, 400);
+  EXPECT_NE(r->body.find("dx = 0.01 m:"), std::string::npos);
+}
+
+TEST_F(PreviewAndVariables, PreviewOfABadStudyNamesTheFieldWithTheDeviceRange) {
+  auto r = c.Post("/api/v1/preview", tank_study({0.1, 50}).dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 400);
+  EXPECT_TRUE(has_error(body_of(r), "/variables/0/levels/1", "[0.02, 5] m")) << r->body;
+}
+
 TEST_F(PreviewAndVariables, ListCasesCarryTheirVariablesIntoTheStudy) {
   nlohmann::json study = {
       {"name", "with variables"},

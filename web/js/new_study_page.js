@@ -1,117 +1,102 @@
-// The new-study form: a device kind and a method, the parameters with their
-// allowed ranges, a geometry preview drawn by the server, and the server's
-// validation messages shown next to the fields they name.
-import { ApiError, postJson, previewSvg, studyUrl } from './api.js';
-import { DEVICE_FORMS, METHODS, gridDesigns, parameterFor, parseDesignLines, rangeText, splitCasePointer } from './device_forms.js';
+// The new-study form: a device kind from the server's device table, a
+// method, each variable varied or fixed within the range the device
+// accepts, a geometry preview of the first design drawn by the server, and
+// the server's validation messages next to the fields they name.
+import { ApiError, getJson, postJson, previewSvg, studyUrl } from './api.js';
+import { METHODS, NLOPT_ALGORITHMS, STUDY_RANGES, fieldFor, rangeText, studyBody } from './study_form.js';
 import { el } from './format.js';
 
 const $ = (id) => document.getElementById(id);
-const deviceSelect = $('device-kind'), methodSelect = $('method-kind');
-let form = DEVICE_FORMS[0];
-let gridRows = [];  // [{select, input, error}]
+let devices = [];
+let device = null;
 let idempotency = { body: null, key: null };
 
-for (const f of DEVICE_FORMS) deviceSelect.append(el('option', { value: f.kind }, f.label));
-for (const m of METHODS) methodSelect.append(el('option', { value: m.kind }, m.label));
+// Starting points per device kind, so the default form is a study that
+// runs in a minute (the calm tank) or one of the thesis' (OWC, overtopping).
+const STARTS = {
+  tank: { fixed: { end_time: 0.5 }, vary: { depth: '0.1, 0.15', length: '0.2, 0.3' }, dx: 0.1 },
+  owc: { fixed: {}, vary: { w: '2.3, 3.3, 4.3', y: '3, 4, 5' }, dx: 0.025, H: 2.5, T: 8 },
+  overtopping: { fixed: {}, vary: { alpha: '25, 30, 35, 40' }, dx: 0.0167, H: 0.1, T: 1.5 },
+};
 
-function renderParameters() {
-  $('parameter-fields').replaceChildren(...form.parameters.map((p) => {
-    const id = `param-${p.name}`;
-    return el('div', { class: 'field', dataset: { parameter: p.name } },
-      el('label', { for: id }, `${p.label} (${p.unit})`),
-      el('input', { id, name: p.name, type: 'number', step: 'any', value: p.value, min: p.min, max: p.max,
-        inputmode: 'decimal', 'aria-describedby': `${id}-range ${id}-error` }),
-      el('p', { class: 'range', id: `${id}-range` }, `Allowed: ${rangeText(p)}`),
-      el('p', { class: 'field-error', id: `${id}-error` }));
-  }));
+function variableRow(v, start) {
+  const id = `var-${v.name}`;
+  const levels = start.vary?.[v.name] ?? '';
+  const role = el('select', { id: `${id}-role`, 'aria-label': `${v.name}: varied or fixed` },
+    el('option', { value: 'varied', selected: Boolean(levels) }, 'varied'),
+    el('option', { value: 'fixed', selected: !levels }, 'fixed'));
+  const input = (name, label, value = '') => el('label', { class: `mini ${name}` }, label,
+    el('input', { id: `${id}-${name}`, value, inputmode: 'decimal', 'aria-describedby': `range-${id} error-var:${v.name}` }));
+  const row = el('div', { class: 'variable-row', dataset: { variable: v.name } },
+    el('div', { class: 'variable-name' }, el('strong', {}, v.name), ' ', role),
+    input('value', 'value', start.fixed?.[v.name] ?? ''),
+    input('levels', 'levels', levels),
+    input('min', 'min'), input('max', 'max'), input('step', 'step'),
+    el('p', { class: 'range', id: `range-${id}` }, `Allowed: ${v.min} to ${v.max} ${v.unit}`),
+    el('p', { class: 'field-error', id: `error-var:${v.name}` }));
+  const show = () => { row.dataset.role = role.value; };
+  role.addEventListener('change', () => { show(); updateCount(); });
+  show();
+  return row;
 }
 
-function addGridRow(parameterName = form.parameters[0].name, levels = '') {
-  const i = gridRows.length;
-  const select = el('select', { id: `grid-var-${i}`, 'aria-label': `Variable ${i + 1}` },
-    form.parameters.map((p) => el('option', { value: p.name, selected: p.name === parameterName }, p.label)));
-  const input = el('input', { id: `grid-levels-${i}`, value: levels, placeholder: 'e.g. 0.2, 0.25, 0.3',
-    'aria-label': `Levels of variable ${i + 1}`, 'aria-describedby': `grid-levels-${i}-error` });
-  const error = el('p', { class: 'field-error', id: `grid-levels-${i}-error` });
-  const remove = el('button', { type: 'button', class: 'secondary small', onclick: () => {
-    gridRows = gridRows.filter((r) => r.select !== select);
-    row.remove();
-    updateDesignCount();
-  } }, 'Remove');
-  const row = el('div', { class: 'grid-row' }, select, input, remove, error);
-  gridRows.push({ select, input, error });
-  $('grid-variables').querySelector('.grid-rows').append(row);
-  input.addEventListener('input', updateDesignCount);
-  select.addEventListener('change', updateDesignCount);
+function renderDevice() {
+  device = devices.find((d) => d.kind === $('device-kind').value) ?? devices[0];
+  const start = STARTS[device.kind] ?? { fixed: {}, vary: {} };
+  $('device-summary').textContent = device.summary;
+  $('variable-rows').replaceChildren(...device.variables.map((v) => variableRow(v, start)));
+  $('fixed-json').value = JSON.stringify(start.fixed ?? {});
+  if (start.dx) $('resolution-dx').value = start.dx;
+  if (start.H) $('sea-H').value = start.H;
+  if (start.T) $('sea-T').value = start.T;
+  $('objective-figure').replaceChildren(...device.figures.map((f) =>
+    el('option', { value: f.name }, f.unit ? `${f.name} (${f.unit})` : f.name)));
+  updateCount();
 }
 
 function renderMethod() {
-  const method = methodSelect.value;
-  $('design-variables').hidden = method === 'single';
-  $('list-designs').hidden = method !== 'list';
-  const grid = $('grid-variables');
-  grid.hidden = method !== 'grid';
-  if (!grid.querySelector('.grid-rows')) {
-    grid.append(el('div', { class: 'grid-rows' }),
-      el('button', { type: 'button', class: 'secondary small', id: 'add-variable',
-        onclick: () => { addGridRow(); updateDesignCount(); } }, 'Add a variable'));
-  }
-  if (method === 'grid' && gridRows.length === 0) addGridRow();
-  updateDesignCount();
+  const method = $('method-kind').value;
+  $('designs-field').hidden = method !== 'list';
+  $('method-options').hidden = method !== 'nlopt' && method !== 'surrogate';
+  $('algorithm-field').hidden = method !== 'nlopt';
+  for (const e of document.querySelectorAll('.surrogate-only')) e.hidden = method !== 'surrogate';
+  const r = method === 'nlopt' ? STUDY_RANGES.nlopt_evaluations : STUDY_RANGES.surrogate_evaluations;
+  $('range-evaluations').textContent = `Allowed: ${rangeText(r)}`;
+  document.body.dataset.method = method;
+  updateCount();
 }
 
-function baseValues() {
-  const values = {};
-  for (const p of form.parameters) {
-    const raw = $(`param-${p.name}`).value.trim();
-    // A value that is not a number goes to the server as written, so its
-    // message ("must be a number") is the one shown.
-    values[p.name] = raw !== '' && Number.isFinite(Number(raw)) ? Number(raw) : raw;
-  }
-  return values;
+function formState() {
+  return {
+    name: $('study-name').value.trim(),
+    description: $('study-description').value,
+    device: device.kind,
+    method: $('method-kind').value,
+    variables: device.variables.map((v) => {
+      const get = (k) => $(`var-${v.name}-${k}`).value;
+      return { name: v.name, role: $(`var-${v.name}-role`).value, value: get('value'), levels: get('levels'),
+        min: get('min'), max: get('max'), step: get('step') };
+    }),
+    fixedJson: $('fixed-json').value,
+    H: $('sea-H').value, T: $('sea-T').value,
+    figure: $('objective-figure').value, sense: $('objective-sense').value,
+    dx: $('resolution-dx').value,
+    algorithm: $('algorithm').value, maxEvaluations: $('max-evaluations').value,
+    initialPoints: $('initial-points').value, batch: $('batch').value,
+    designs: $('designs').value,
+  };
 }
 
-// The designs the method asks for, and the problems found in its inputs.
-function designs() {
-  const method = methodSelect.value;
-  if (method === 'single') return { designs: [null], problems: [] };
-  if (method === 'list') {
-    const { designs: d, problems } = parseDesignLines($('design-lines').value, form.parameters.map((p) => p.name));
-    return { designs: d, problems: problems.map((message) => ({ target: $('design-lines-error'), message })) };
-  }
-  const problems = [];
-  const variables = gridRows.map((r) => {
-    const levels = r.input.value.split(',').map((s) => s.trim()).filter(Boolean).map(Number);
-    if (!levels.length || levels.some((v) => !Number.isFinite(v)))
-      problems.push({ target: r.error, message: 'Give one or more numbers, separated by commas' });
-    return { name: r.select.value, levels };
-  });
-  const names = variables.map((v) => v.name);
-  if (new Set(names).size !== names.length)
-    problems.push({ target: gridRows.at(-1).error, message: 'Each parameter can be a variable once' });
-  return { designs: problems.length ? [] : gridDesigns(variables), problems };
-}
-
-function updateDesignCount() {
-  const { designs: d } = designs();
-  $('design-count').textContent = methodSelect.value === 'single' ? '' : `${d.length} case${d.length === 1 ? '' : 's'}`;
-}
-
-function studyBody() {
-  const name = $('study-name').value.trim();
-  const base = baseValues();
-  const { designs: list, problems } = designs();
-  const cases = list.map((d) => {
-    if (!d) return form.build(name || 'case', base);
-    const label = Object.entries(d).map(([k, v]) => `${k}=${v}`).join(' ');
-    return { case: form.build(`${name || 'case'} ${label}`, { ...base, ...d }), variables: d };
-  });
-  // The service takes list studies (name, description, cases); the device
-  // kind and method only shape the cases.
-  const body = { name, cases };
-  const description = $('study-description').value.trim();
-  if (description) body.description = description;
-  return { body, problems };
+// The grid's size, as the engine will count it (designs x sea states).
+function updateCount() {
+  if (!device) return;
+  const { body } = studyBody(formState());
+  let text = '';
+  if (body.method.kind === 'grid' && body.variables.every((v) => Array.isArray(v.levels)))
+    text = `${body.variables.reduce((n, v) => n * v.levels.length, 1)} designs`;
+  else if (body.method.kind === 'list') text = `${body.method.points.length} designs`;
+  else if (body.method.max_evaluations) text = `up to ${body.method.max_evaluations} evaluations`;
+  $('design-count').textContent = text;
 }
 
 function clearErrors() {
@@ -120,40 +105,36 @@ function clearErrors() {
   for (const i of document.querySelectorAll('[aria-invalid]')) i.removeAttribute('aria-invalid');
 }
 
-function showFieldError(target, message) {
+function showError(key, message) {
+  const target = document.getElementById(`error-${key}`);
+  if (!target) return false;
   target.textContent = target.textContent ? `${target.textContent} ${message}` : message;
-  const input = document.querySelector(`[aria-describedby~="${target.id}"]`);
-  input?.setAttribute('aria-invalid', 'true');
+  for (const input of document.querySelectorAll(`[aria-describedby~="error-${CSS.escape(key)}"]`))
+    input.setAttribute('aria-invalid', 'true');
+  return true;
 }
 
-// Puts each server error next to its field; the rest go above the form.
-function showServerErrors(error, cases) {
+function showServerErrors(error, body) {
   const general = [];
+  const names = device.variables.map((v) => v.name);
   for (const { field, message } of error.errors) {
-    if (field === '/name') { showFieldError($('study-name-error'), message); continue; }
-    const { index, pointer } = splitCasePointer(field);
-    const variables = index === null ? null : cases[index]?.variables;
-    const where = index !== null && cases.length > 1 ? `Case ${index + 1}${variables ? ` (${Object.entries(variables).map(([k, v]) => `${k}=${v}`).join(', ')})` : ''}: ` : '';
-    const p = parameterFor(form, pointer.startsWith('/variables') ? '' : pointer);
-    const row = p && gridRows.find((r) => r.select.value === p.name);
-    if (row && !$('grid-variables').hidden) showFieldError(row.error, where + message);
-    else if (p) showFieldError($(`param-${p.name}-error`), where + message);
-    else general.push(`${field || 'study'}: ${message}`);
+    const key = fieldFor(field, body, names);
+    if (!key || !showError(key, message)) general.push(`${field || 'study'}: ${message}`);
   }
-  const box = $('form-errors');
-  box.replaceChildren(el('div', {}, el('p', { class: 'error' }, error.message), general.length ? el('ul', {}, general.map((g) => el('li', {}, g))) : null));
+  $('form-errors').replaceChildren(el('div', {}, el('p', { class: 'error' }, error.message),
+    general.length ? el('ul', {}, general.map((g) => el('li', {}, g))) : null));
   document.querySelector('[aria-invalid="true"]')?.focus();
 }
 
 async function submit(event) {
   event.preventDefault();
   clearErrors();
-  const { body, problems } = studyBody();
+  const { body, problems } = studyBody(formState());
   if (problems.length) {
-    for (const p of problems) showFieldError(p.target, p.message);
+    for (const p of problems) showError(p.key, p.message);
     return;
   }
-  // A retried submission of the same body reuses its key, so it cannot make a second study.
+  // A retried submission of the same body reuses its key: never two studies.
   const text = JSON.stringify(body);
   if (idempotency.body !== text) idempotency = { body: text, key: crypto.randomUUID() };
   $('submit').disabled = true;
@@ -161,7 +142,7 @@ async function submit(event) {
     const study = await postJson('/studies', body, { 'Idempotency-Key': idempotency.key });
     location.href = studyUrl(study.id);
   } catch (e) {
-    if (e instanceof ApiError) showServerErrors(e, body.cases);
+    if (e instanceof ApiError) showServerErrors(e, body);
     else $('form-errors').replaceChildren(el('p', { class: 'error' }, `Could not reach the server: ${e.message}`));
   } finally {
     $('submit').disabled = false;
@@ -170,44 +151,61 @@ async function submit(event) {
 
 let previewUrl = null, previewTimer = null, previewSeq = 0;
 async function preview() {
-  const { body } = studyBody();
-  const first = body.cases[0];
-  if (!first) return;
+  if (!device) return;
+  const { body } = studyBody(formState());
   const seq = ++previewSeq;
   const box = $('preview');
   box.setAttribute('aria-busy', 'true');
   try {
-    const svg = await previewSvg(first.case ?? first);
+    const svg = await previewSvg(body);
     if (seq !== previewSeq) return;
     if (previewUrl) URL.revokeObjectURL(previewUrl);
     previewUrl = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
-    const title = svg.match(/<title>([^<]*)<\/title>/)?.[1] ?? 'geometry';
-    box.replaceChildren(el('img', { src: previewUrl, alt: `Preview of ${title.replace(/&[a-z]+;/g, ' ')}`, id: 'preview-image' }));
+    const title = (svg.match(/<title>([^<]*)<\/title>/)?.[1] ?? 'the first design').replace(/&[a-z]+;/g, ' ');
+    box.replaceChildren(el('img', { src: previewUrl, alt: `Preview of ${title}`, id: 'preview-image' }),
+      el('p', { class: 'muted' }, title));
   } catch (e) {
     if (seq !== previewSeq) return;
-    const messages = e instanceof ApiError && e.errors.length
-      ? e.errors.map((x) => `${x.field}: ${x.message}`) : [e.message];
-    box.replaceChildren(el('p', { class: 'error' }, 'No preview: the first case has errors.'),
+    const messages = e instanceof ApiError && e.errors.length ? e.errors.map((x) => `${x.field}: ${x.message}`) : [e.message];
+    box.replaceChildren(el('p', { class: 'error' }, 'No preview: the study has errors.'),
       el('ul', {}, messages.map((m) => el('li', {}, m))));
   } finally {
     box.removeAttribute('aria-busy');
   }
 }
-const schedulePreview = () => { clearTimeout(previewTimer); previewTimer = setTimeout(preview, 500); };
+const schedulePreview = () => { clearTimeout(previewTimer); previewTimer = setTimeout(preview, 600); };
 
-deviceSelect.addEventListener('change', () => {
-  form = DEVICE_FORMS.find((f) => f.kind === deviceSelect.value);
-  gridRows = [];
-  $('grid-variables').replaceChildren();
-  renderParameters();
+async function start() {
+  for (const m of METHODS) $('method-kind').append(el('option', { value: m.kind }, m.label));
+  for (const a of NLOPT_ALGORITHMS) $('algorithm').append(el('option', { value: a }, a));
+  $('range-H').textContent = `Allowed: ${rangeText(STUDY_RANGES.H)}`;
+  $('range-T').textContent = `Allowed: ${rangeText(STUDY_RANGES.T)}`;
+  $('range-dx').textContent = `Allowed: ${rangeText(STUDY_RANGES.dx)}; dx is this times the device's water depth`;
+  $('range-batch').textContent = `Allowed: ${rangeText(STUDY_RANGES.batch)}`;
+  try {
+    devices = (await getJson('/devices')).devices;
+  } catch (e) {
+    $('form-errors').replaceChildren(el('p', { class: 'error' }, `Cannot read the device table: ${e.message}`));
+    return;
+  }
+  $('device-kind').replaceChildren(...devices.map((d) => el('option', { value: d.kind }, d.kind)));
+  $('device-kind').value = devices.some((d) => d.kind === 'tank') ? 'tank' : devices[0].kind;
+  renderDevice();
   renderMethod();
-  schedulePreview();
-});
-methodSelect.addEventListener('change', () => { renderMethod(); schedulePreview(); });
-$('study-form').addEventListener('input', schedulePreview);
-$('study-form').addEventListener('submit', submit);
-$('preview-button').addEventListener('click', preview);
+  $('device-kind').addEventListener('change', () => { renderDevice(); schedulePreview(); });
+  $('method-kind').addEventListener('change', () => { renderMethod(); schedulePreview(); });
+  $('study-form').addEventListener('input', (e) => {
+    // An edited field's old message no longer applies to it.
+    const scope = e.target.closest('.variable-row, .field, fieldset');
+    for (const box of scope?.querySelectorAll('.field-error') ?? []) box.textContent = '';
+    for (const i of scope?.querySelectorAll('[aria-invalid]') ?? []) i.removeAttribute('aria-invalid');
+    updateCount();
+    schedulePreview();
+  });
+  $('study-form').addEventListener('submit', submit);
+  $('preview-button').addEventListener('click', preview);
+  document.body.dataset.ready = 'true';
+  preview();
+}
 
-renderParameters();
-renderMethod();
-preview();
+start();

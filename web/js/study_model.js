@@ -4,7 +4,8 @@
 
 const OPTIMISERS = new Set(['nlopt', 'surrogate']);
 
-const spec = (study) => study?.spec ?? {};
+// The study as submitted: `study` in GET /studies/{id} (docs/studies.md).
+const spec = (study) => study?.study ?? study?.spec ?? {};
 
 export function studyDevice(study) {
   return study?.device ?? spec(study).device ?? null;
@@ -41,7 +42,8 @@ export function variableNames(study, cases = study?.cases ?? []) {
   const declared = study?.variables ?? spec(study).variables;
   if (Array.isArray(declared) && declared.length) return declared.map((v) => v.name);
   const names = new Set();
-  for (const c of cases) for (const k of Object.keys(c.variables ?? {})) if (k !== 'sea_state') names.add(k);
+  for (const c of cases)
+    for (const k of Object.keys(c.variables ?? {})) if (k !== 'sea_state' && k !== 'dx_fraction') names.add(k);
   return [...names];
 }
 
@@ -80,11 +82,12 @@ export function bestCase(cases, key, sense = 'maximise') {
   return best;
 }
 
-// Each evaluation in order and the best so far: the study's own history
-// when the server sends one, else the cases in submission order.
+// Each evaluation in order and the best so far: the engine's convergence
+// (or history) when the server sends one, else the cases in submission order.
 export function convergence(study, cases, key, sense = 'maximise') {
-  if (Array.isArray(study?.history) && study.history.length) {
-    return study.history.map((h, i) => ({
+  const told = Array.isArray(study?.convergence) && study.convergence.length ? study.convergence : study?.history;
+  if (Array.isArray(told) && told.length) {
+    return told.map((h, i) => ({
       evaluation: i + 1,
       value: Number.isFinite(h.objective) ? h.objective : null,
       best: Number.isFinite(h.best_so_far) ? h.best_so_far : null,
@@ -123,6 +126,8 @@ export function grid2d(cases, names, key) {
     if (bySea.get(s).has(cellKey)) return null;  // two cases on one point: not a grid
     bySea.get(s).set(cellKey, c);
   }
+  // A full grid only: an optimiser's scattered points are not a heat map.
+  for (const cells of bySea.values()) if (cells.size !== xList.length * yList.length) return null;
   const groups = [...bySea.entries()]
     .sort(([s], [t]) => (s ?? -1) - (t ?? -1))
     .map(([seaState, cells]) => ({
@@ -149,4 +154,28 @@ export function studyBestObjective(study) {
   const b = study?.best;
   if (b && Number.isFinite(b.objective)) return b.objective;
   return Number.isFinite(study?.best_objective) ? study.best_objective : null;
+}
+
+// The engine's evaluations name their cases and hold the device's figures
+// per sea state: each case gets the figures of its own sea state next to
+// the solver's results, so the table and plots show both.
+export function withDeviceFigures(study, cases) {
+  const byCase = new Map();
+  for (const e of study?.history ?? []) {
+    for (const id of e.cases ?? []) byCase.set(id, e);
+  }
+  if (!byCase.size) return cases;
+  return cases.map((c) => {
+    const e = byCase.get(c.id);
+    if (!e) return c;
+    const s = caseSeaState(c);
+    const figures = (s !== null ? e.per_sea_state?.[s] : null) ?? e.figures ?? {};
+    return { ...c, evaluation: e.evaluation, results: { ...c.results, ...figures } };
+  });
+}
+
+// The case that stands for the study's best design, when the engine says.
+export function bestDesignCase(study) {
+  const ids = study?.best?.cases;
+  return Array.isArray(ids) && ids.length ? ids[0] : null;
 }

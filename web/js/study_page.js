@@ -5,8 +5,8 @@ import { caseUrl, getJson, postJson } from './api.js';
 import { Poller } from './poller.js';
 import { ResultsTable } from './results_table.js';
 import {
-  bestCase, convergence, countsOf, figureKey, figureNames, grid2d, isOptimisation,
-  studyDevice, studyMethod, studyObjective, studySeaStates, variableNames,
+  bestCase, bestDesignCase, convergence, countsOf, figureKey, figureNames, grid2d, isOptimisation,
+  studyDevice, studyMethod, studyObjective, studySeaStates, variableNames, withDeviceFigures,
 } from './study_model.js';
 import { dateTime, el, number, progressBar, queryParam, showError, stateBadge } from './format.js';
 
@@ -87,7 +87,7 @@ function renderBest(best, key) {
     $('best').replaceChildren(el('p', { class: 'muted' }, key ? `No succeeded case reports ${key} yet.` : 'No results yet.'));
     return;
   }
-  const vars = Object.entries(best.variables ?? {});
+  const vars = Object.entries(best.variables ?? {}).filter(([k]) => k !== 'sea_state');
   $('best').replaceChildren(el('div', { class: 'best-card', id: 'best-design' },
     el('strong', {}, 'Best design: '), el('a', { href: caseUrl(best.id) }, best.name), ' ',
     el('span', {}, `${key} = ${number(best.results[key])}`),
@@ -114,7 +114,7 @@ function renderHeatMaps(list, names, key, bestId) {
 }
 
 function renderOptimisation(list, names, key, sense, bestId) {
-  const optimising = isOptimisation(study) || Array.isArray(study.history);
+  const optimising = isOptimisation(study);
   $('convergence-block').hidden = !optimising || !key;
   if (optimising && key) {
     const points = convergence(study, list, key, sense);
@@ -131,11 +131,13 @@ function renderOptimisation(list, names, key, sense, bestId) {
 
 function render() {
   renderHeader();
-  const list = [...cases.values()].sort((a, b) => a.position - b.position);
+  const list = withDeviceFigures(study, [...cases.values()].sort((a, b) => a.position - b.position));
   const names = variableNames(study, list);
   const figures = figureNames(list);
-  const { key, sense } = objective(figures);
-  const best = key ? bestCase(list, key, sense) : null;
+  const { key, sense, named } = objective(figures);
+  // The engine's best design when the figure shown is its objective.
+  const engineBest = named && key === figureKey(figures, named.figure) ? bestDesignCase(study) : null;
+  const best = list.find((c) => c.id === engineBest) ?? (key ? bestCase(list, key, sense) : null);
   renderRunning(list);
   renderFigureChoice(figures, key, sense);
   renderBest(best, key);

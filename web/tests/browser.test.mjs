@@ -72,39 +72,33 @@ async function step(name, body) {
 let studyId = null;
 await step('form', async () => {
   await page.goto(`${server.url}/new.html`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true');
   await page.fill('#study-name', 'browser grid');
-  await page.fill('#param-length', '0.2');
-  await page.fill('#param-height', '0.1');
-  await page.fill('#param-depth', '0.06');
-  // 0.5 s of simulated time: about 2 s of wall time a case, so the list
-  // can watch one worker take the four cases in turn.
-  await page.fill('#param-end_time', '0.5');
-  await page.fill('#param-output_interval', '0.05');
-  await page.fill('#param-sample_interval', '0.005');
-  await page.fill('#param-dx', '50');
+  await page.selectOption('#method-kind', 'grid');
+  // The calm tank's defaults: depth 0.1, 0.15 x length 0.2, 0.3 at dx = depth / 10,
+  // 0.5 s of still water each, about 2 s of wall time a case on one worker,
+  // so the list can watch the four cases go by.
+  await page.fill('#fixed-json', '{"end_time": 0.5}');
+  await page.fill('#var-depth-levels', '0.1, 50');
   const answer = page.waitForResponse((r) => r.url().endsWith('/api/v1/studies') && r.request().method() === 'POST');
   await page.click('#submit');
   const body = await (await answer).json();
-  const dxError = body.errors.find((e) => e.field.endsWith('/dx'));
-  check(dxError !== undefined, `the server names /dx for dx = 50 (${JSON.stringify(body.errors)})`);
-  await page.waitForFunction(() => document.getElementById('param-dx-error').textContent !== '');
-  const shown = await page.textContent('#param-dx-error');
-  check(dxError && shown.includes(dxError.message), `the server's message is next to dx: "${shown}"`);
-  check(await page.getAttribute('#param-dx', 'aria-invalid') === 'true', 'dx is marked invalid');
-  await shot(page, 'form-bad-dx');
+  const depthError = body.errors.find((e) => e.field.startsWith('/variables/0'));
+  check(depthError !== undefined, `the server names the depth level 50 (${JSON.stringify(body.errors)})`);
+  const errorBox = '[id="error-var:depth"]';
+  await page.waitForFunction((sel) => document.querySelector(sel).textContent !== '', errorBox);
+  const shown = await page.textContent(errorBox);
+  check(depthError && shown.includes(depthError.message), `the server's message is next to depth: "${shown}"`);
+  check(await page.getAttribute('#var-depth-levels', 'aria-invalid') === 'true', 'the depth levels are marked invalid');
+  await shot(page, 'form-bad-depth');
 
-  await page.fill('#param-dx', '0.01');
-  await page.selectOption('#method-kind', 'grid');
-  await page.selectOption('#grid-var-0', 'length');
-  await page.fill('#grid-levels-0', '0.2, 0.25');
-  await page.click('#add-variable');
-  await page.selectOption('#grid-var-1', 'depth');
-  await page.fill('#grid-levels-1', '0.05, 0.07');
-  check((await page.textContent('#design-count')) === '4 cases', 'the grid makes 4 cases');
+  await page.fill('#var-depth-levels', '0.1, 0.15');
+  await page.fill('#var-length-levels', '0.2, 0.3');
+  check((await page.textContent('#design-count')) === '4 designs', 'the grid makes 4 designs');
   await page.click('#preview-button');
   await page.waitForSelector('#preview-image', { timeout: 10000 });
   const width = await page.$eval('#preview-image', (img) => img.complete && img.naturalWidth);
-  check(width > 0, `the geometry preview draws (${width} px wide)`);
+  check(width > 0, `the geometry preview of the first design draws (${width} px wide)`);
   await shot(page, 'form-grid-preview');
   await page.click('#submit');
   await page.waitForURL(/study\.html\?id=\d+/, { timeout: 10000 });
@@ -129,6 +123,10 @@ await step('list', async () => {
   }
   check(last > first && last === 100, `progress advanced from ${first}% to ${last}% by polling`);
   await page.waitForSelector(`${row}[data-state="succeeded"]`, { timeout: 10000 });
+  const cells = await page.$$eval(`${row} td`, (t) => t.map((x) => x.textContent));
+  check(cells[0] === 'tank' && cells[1] === 'grid', `device and method are listed (${cells.slice(0, 2)})`);
+  await page.waitForFunction((r) => document.querySelector(`${r} td.num`).textContent !== '—', row, { timeout: 5000 });
+  check(true, `the best objective is listed (${await page.textContent(`${row} td.num`)})`);
   await shot(page, 'list-finished');
 });
 
@@ -137,7 +135,7 @@ await step('study', async () => {
   await page.goto(`${server.url}/study.html?id=${studyId}`);
   await page.waitForFunction(() => document.body.dataset.casesLoaded === '4');
   check(await page.$$eval('#results tbody tr', (r) => r.length) === 4, 'the table has 4 rows');
-  await page.selectOption('#figure', 'surface_mid.still_water_z');
+  check(await page.$eval('#figure', (f) => f.value) === 'bottom_pressure', 'the objective figure is shown');
   await page.waitForFunction(() => document.getElementById('heatmap-0')?.dataset.drawn === '4', null, { timeout: 10000 })
     .then(() => check(true, 'the heat map draws 4 cells'))
     .catch(async () => {
@@ -146,9 +144,9 @@ await step('study', async () => {
     });
   const headers = await page.$$eval('#results thead th', (t) => t.map((x) => x.textContent));
   check(headers.includes('length') && headers.includes('depth'), `variables are columns (${headers.join(', ')})`);
-  // Best water level: the deepest tank, depth 0.07.
-  const bestDepth = await page.$eval('#results tr.best', (tr) => tr.textContent);
-  check(bestDepth.includes('0.07'), `the best design (largest still_water_z) is highlighted: ${bestDepth}`);
+  // Hydrostatics: the deepest tank has the largest bottom pressure.
+  const bestRow = await page.$eval('#results tr.best', (tr) => tr.textContent);
+  check(bestRow.includes('depth=0.15'), `the best design (largest bottom pressure) is highlighted: ${bestRow}`);
   const depthColumn = headers.indexOf('depth') + 1;
   await page.click(`#results thead th:nth-child(${depthColumn}) button`);
   const sorted = await page.$$eval(`#results tbody tr > :nth-child(${depthColumn})`, (t) => t.map((x) => Number(x.textContent)));
@@ -186,6 +184,25 @@ await step('narrow', async () => {
     await shot(page, name);
   }
   await page.setViewportSize({ width: 1280, height: 800 });
+});
+
+await step('optimisation', async () => {
+  const study = {
+    name: 'browser bobyqa', device: 'tank', fixed: { end_time: 0.05 },
+    sea_states: [{ kind: 'regular', H: 0.01, T: 1 }],
+    variables: [{ name: 'depth', min: 0.05, max: 0.1 }, { name: 'length', min: 0.2, max: 0.3 }],
+    objective: { figure: 'bottom_pressure', sense: 'maximise' }, resolution: { dx: 0.1 },
+    method: { kind: 'nlopt', algorithm: 'LN_BOBYQA', max_evaluations: 5 },
+  };
+  const r = await server.api('POST', '/studies', study);
+  check(r.status === 201, `an nlopt study is accepted (${r.status} ${JSON.stringify(r.body?.errors ?? '')})`);
+  await page.goto(`${server.url}/study.html?id=${r.body.id}`);
+  await page.waitForFunction(() => document.querySelector('#study-state .state')?.textContent === 'succeeded', null, { timeout: 90000 });
+  await page.waitForFunction(() => Number(document.getElementById('convergence').dataset.drawn) >= 2, null, { timeout: 10000 });
+  const points = Number(await page.getAttribute('#convergence', 'data-drawn'));
+  const designs = Number(await page.getAttribute('#design-space', 'data-drawn'));
+  check(points >= 2 && designs >= 2, `convergence (${points} evaluations) and design space (${designs} points) draw`);
+  await shot(page, 'study-nlopt');
 });
 
 await step('cancel', async () => {

@@ -2,9 +2,9 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import {
-  bestCase, convergence, figureKey, grid2d, studyMethod, studyObjective, variableNames,
+  bestCase, convergence, figureKey, grid2d, studyMethod, studyObjective, variableNames, withDeviceFigures,
 } from '../../js/study_model.js';
-import { gridDesigns, parameterFor, parseDesignLines, splitCasePointer, DEVICE_FORMS } from '../../js/device_forms.js';
+import { fieldFor, studyBody } from '../../js/study_form.js';
 import { columnsFor, sortedCases, toCsv } from '../../js/results_table.js';
 
 const c = (id, position, variables, results, state = 'succeeded') => ({ id, position, variables, results, state, name: `c${id}` });
@@ -17,7 +17,7 @@ test('a list study without the study-engine fields degrades to its own data', ()
 });
 
 test('a study-engine study is read from its spec (docs/optimizer.md)', () => {
-  const study = { spec: { method: { kind: 'surrogate' }, objective: { figure: 'EEI', sense: 'minimise' },
+  const study = { study: { method: { kind: 'surrogate' }, objective: { figure: 'EEI', sense: 'minimise' },
     variables: [{ name: 'w' }, { name: 'y' }] } };
   assert.equal(studyMethod(study), 'surrogate');
   assert.deepEqual(studyObjective(study), { figure: 'EEI', sense: 'minimise' });
@@ -43,23 +43,56 @@ test('a 2 x 3 grid per sea state is found; a repeated point is not a grid', () =
   assert.equal(g.groups.length, 2);
   assert.deepEqual(g.groups[1].cells.find(([i, j]) => i === 1 && j === 2).slice(0, 3), [1, 2, 60]);
   assert.equal(grid2d([...cases.slice(0, 6), c(99, 99, { a: 1, b: 10, sea_state: 0 }, {})], ['a', 'b'], 'f'), null);
+  // An optimiser's scattered points (a plus shape) are not a full grid.
+  const plus = [[1, 2], [2, 1], [2, 2], [2, 3], [3, 2]].map(([a, b], i) => c(i, i, { a, b }, { f: 1 }));
+  assert.equal(grid2d(plus, ['a', 'b'], 'f'), null);
 });
 
-test('grid designs are every combination, last variable fastest', () => {
-  assert.deepEqual(gridDesigns([{ name: 'a', levels: [1, 2] }, { name: 'b', levels: [3, 4] }]),
-    [{ a: 1, b: 3 }, { a: 1, b: 4 }, { a: 2, b: 3 }, { a: 2, b: 4 }]);
-  const { designs, problems } = parseDesignLines('length=0.2, depth=0.05\n\nlength=x\nfoo=1', ['length', 'depth']);
-  assert.equal(designs.length, 3);
-  assert.equal(problems.length, 2);
+const form = {
+  name: 'n', description: '', device: 'tank', method: 'grid',
+  variables: [
+    { name: 'depth', role: 'varied', levels: '0.1, 0.15' },
+    { name: 'length', role: 'fixed', value: '0.3' },
+    { name: 'width', role: 'varied', levels: '', min: '1', max: '2', step: '0.5' },
+  ],
+  fixedJson: '{"end_time": 0.5}', H: '0.01', T: '1', figure: 'bottom_pressure', sense: 'maximise', dx: '0.1',
+  algorithm: 'LN_BOBYQA', maxEvaluations: '8', initialPoints: '', batch: '2', designs: '',
+};
+
+test('the form becomes a study of the optimizer schema (docs/optimizer.md)', () => {
+  const { body, problems } = studyBody(form);
+  assert.deepEqual(problems, []);
+  assert.deepEqual(body.fixed, { end_time: 0.5, length: 0.3 });
+  assert.deepEqual(body.variables, [{ name: 'depth', levels: [0.1, 0.15] }, { name: 'width', min: 1, max: 2, step: 0.5 }]);
+  assert.deepEqual(body.method, { kind: 'grid' });
+  assert.deepEqual(body.resolution, { dx: 0.1 });
+  const nlopt = studyBody({ ...form, method: 'nlopt' }).body.method;
+  assert.deepEqual(nlopt, { kind: 'nlopt', algorithm: 'LN_BOBYQA', max_evaluations: 8 });
+  const list = studyBody({ ...form, method: 'list', designs: 'depth=0.1, width=1\ndepth=0.15, width=x' }).body.method;
+  assert.deepEqual(list.points, [{ depth: 0.1, width: 1 }, { depth: 0.15, width: 'x' }]);
+  assert.equal(studyBody({ ...form, fixedJson: '[1]' }).problems[0].key, 'fixed');
 });
 
 test('server field pointers find their form field', () => {
-  assert.deepEqual(splitCasePointer('/cases/3/case/tank/length'), { index: 3, pointer: '/tank/length' });
-  assert.deepEqual(splitCasePointer('/cases/0/dx'), { index: 0, pointer: '/dx' });
-  const tank = DEVICE_FORMS.find((f) => f.kind === 'tank');
-  assert.equal(parameterFor(tank, '/tank/length').name, 'length');
-  assert.equal(parameterFor(tank, '/fluid_regions/0/rectangle/max').name, 'depth');
-  assert.equal(parameterFor(tank, '/gauges/0/x'), null);
+  const { body } = studyBody(form);
+  const names = ['depth', 'length', 'width'];
+  assert.equal(fieldFor('/variables/1/max', body, names), 'var:width');
+  assert.equal(fieldFor('/variables/0/levels/1', body, names), 'var:depth');
+  assert.equal(fieldFor('/fixed/length', body, names), 'var:length');
+  assert.equal(fieldFor('/fixed/end_time', body, names), 'fixed');
+  assert.equal(fieldFor('/sea_states/0/H', body, names), 'sea');
+  assert.equal(fieldFor('/resolution/dx', body, names), 'resolution');
+  assert.equal(fieldFor('/method/max_evaluations', body, names), 'method');
+  assert.equal(fieldFor('/name', body, names), 'name');
+  assert.equal(fieldFor('', body, names), null);
+});
+
+test('cases take the device figures of their sea state from the history', () => {
+  const study = { history: [{ evaluation: 1, cases: [7, 8], per_sea_state: [{ EEI: 0.5 }, { EEI: 0.7 }], figures: { EEI: 0.6 } }] };
+  const cases = [c(7, 0, { w: 1, sea_state: 0 }, { 'owc.x': 1 }), c(8, 1, { w: 1, sea_state: 1 }, {}), c(9, 2, {}, {})];
+  const out = withDeviceFigures(study, cases);
+  assert.deepEqual(out.map((x) => x.results.EEI), [0.5, 0.7, undefined]);
+  assert.equal(out[0].results['owc.x'], 1);
 });
 
 test('the table sorts with blanks last and writes CSV with quoting', () => {
