@@ -5,6 +5,7 @@ import { getJson, studyUrl } from './api.js';
 import { spectrumPlot, timeSeries } from './charts.js';
 import { amplitudeSpectrum, peakFrequency } from './spectrum.js';
 import { FIELDS, ParticleView } from './particle_view.js';
+import { withDeviceFigures } from './study_model.js';
 import { duration, el, number, progressBar, queryParam, showError, stateBadge } from './format.js';
 
 const $ = (id) => document.getElementById(id);
@@ -125,9 +126,20 @@ async function showResults() {
   document.body.dataset.resultsShown = 'true';
 }
 
+// The device's figures of this case (e.g. EEI) live in its study's history.
+async function withStudyFigures(c) {
+  if (!finished(c)) return c;
+  try {
+    const study = await getJson(`/studies/${c.study_id}`, { limit: 1 });
+    return withDeviceFigures(study, [c])[0];
+  } catch {
+    return c;  // the case's own results still show
+  }
+}
+
 async function refresh() {
   try {
-    theCase = await getJson(`/cases/${id}`);
+    theCase = await withStudyFigures(await getJson(`/cases/${id}`));
     renderCase(theCase);
     $('case-error').replaceChildren();
     if (finished(theCase)) {

@@ -44,8 +44,12 @@ export class ParticleView {
     const ratio = window.devicePixelRatio || 1;
     const cssWidth = this.canvas.clientWidth || 600;
     const pad = 6;
-    const scale = (cssWidth - 2 * pad) / Math.max(x1 - x0, 1e-9);
-    const cssHeight = Math.min(Math.max((z1 - z0) * scale + 2 * pad, 80), 900);
+    // Fit the width, but no taller than most of the window, so a deep tank
+    // stays whole on screen; the picture is centred when height decides.
+    const maxHeight = Math.max(240, 0.7 * window.innerHeight);
+    const scale = Math.min((cssWidth - 2 * pad) / Math.max(x1 - x0, 1e-9), (maxHeight - 2 * pad) / Math.max(z1 - z0, 1e-9));
+    const cssHeight = Math.max((z1 - z0) * scale + 2 * pad, 80);
+    const left = (cssWidth - (x1 - x0) * scale) / 2;
     this.canvas.width = Math.round(cssWidth * ratio);
     this.canvas.height = Math.round(cssHeight * ratio);
     this.canvas.style.height = `${cssHeight}px`;
@@ -68,7 +72,7 @@ export class ParticleView {
       } else {
         g.fillStyle = k === WALL ? '#8a8f98' : '#5c4033';
       }
-      g.fillRect(pad + (x[i] - x0) * scale - size / 2, pad + (z1 - z[i]) * scale - size / 2, size, size);
+      g.fillRect(left + (x[i] - x0) * scale - size / 2, pad + (z1 - z[i]) * scale - size / 2, size, size);
     }
     this.drawLegend(field, lo, hi, stops);
     this.canvas.dataset.drawn = String(x.length);
