@@ -13,15 +13,13 @@ std::string range_text(const DeviceVariable& v) {
   return buf;
 }
 
-// The design the device is asked to build at submission: each variable's
-// first level, or the middle of its range.
+}  // namespace
+
 std::vector<double> probe_design(const opt::StudySpec& spec) {
   std::vector<double> x;
   for (const auto& v : spec.variables) x.push_back(v.discrete() ? v.levels.front() : (v.min + v.max) / 2);
   return x;
 }
-
-}  // namespace
 
 std::size_t planned_evaluations(const opt::StudySpec& spec) {
   std::size_t designs = 0;

@@ -44,6 +44,10 @@ bool is_driven_study(const nlohmann::json& body);
 // multi-fidelity re-runs); each is one case per sea state.
 std::size_t planned_evaluations(const opt::StudySpec& spec);
 
+// The design a study is checked (and previewed) with: each variable's first
+// level, or the middle of its range.
+std::vector<double> probe_design(const opt::StudySpec& spec);
+
 // Parses a study and checks it against the device table: kinds, variable
 // names and ranges, figure names, and that the device builds a valid case
 // from the fixed parameters. Throws opt::StudyError naming every bad field.
