@@ -11,6 +11,8 @@ target_compile_definitions(wecopt_solver PRIVATE WECOPT_SOLVER_VERSION="${WECOPT
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/waves/CMakeLists.txt)
   add_subdirectory(waves)
 endif()
+# Body figures (wave power, spectra) are built on wecopt_waves.
+target_link_libraries(wecopt_solver PUBLIC wecopt_waves)
 # Devices (OWC, overtopping, bodies): built from the solver's public pieces.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/devices/CMakeLists.txt)
   add_subdirectory(devices)

@@ -193,6 +193,7 @@ Case parse_case(const nlohmann::json& j) {
   }
   r.array("walls", !r.has("tank"), [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
+  r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
   if (r.has("domain"))
     r.object("domain", true, [&](FieldReader& d) {
       c.domain_min = d.point("min");
@@ -210,6 +211,7 @@ Case parse_case(const nlohmann::json& j) {
     if (r.has(key)) r.object(key, true, [&](FieldReader& s) { section(s, c); });
   r.finish();
   if (errors.empty()) check_consistency(r, c);
+  if (errors.empty()) check_bodies(r, c);
   if (!errors.empty()) throw CaseError(errors);
   return c;
 }

@@ -48,12 +48,14 @@ void NeighbourSearch::rebuild(ParticleSet& p) {
     for (std::size_t i = 0; i < n; ++i) {
       std::uint32_t m = 0;
       if (p.kind[i] != ParticleKind::lost) {
-        const bool wall = p.kind[i] == ParticleKind::wall;
+        // Walls and bodies see only the fluid: their pressure comes from it
+        // (Adami et al. 2012) and a body's load is the fluid's reaction.
+        const bool solid = p.kind[i] == ParticleKind::wall || p.kind[i] == ParticleKind::body;
         const real xi = p.x[i], zi = p.z[i];
         std::uint32_t* row = &list_[i * stride_];
         for_each_candidate({xi, zi}, [&](std::uint32_t j) {
           if (j == i) return;
-          if (wall && p.kind[j] == ParticleKind::wall) return;
+          if (solid && p.kind[j] != ParticleKind::fluid) return;
           const real dx = xi - p.x[j], dz = zi - p.z[j];
           if (dx * dx + dz * dz >= rc2) return;
           if (m < stride_) row[m] = j;

@@ -98,16 +98,21 @@ void Simulation::correction_pass() {
   }
 }
 
+// The viscous coefficient K nu rho0 of (2.10). An optional artificial
+// viscosity enters as the viscosity it is equivalent to,
+// nu_a = alpha h c0 / (2 (n + 2)) (Monaghan 2005, Rep. Prog. Phys. 68); the
+// thesis' scheme has alpha = 0. The body coupling uses the same value.
+real Simulation::viscous_coefficient() const {
+  const real nu = case_.fluid.nu + case_.numerics.artificial_viscosity * kernel_.h() * eos_.c0 / 8;
+  return case_.numerics.viscosity_K * nu * eos_.rho0;
+}
+
 // Continuity (2.9) and momentum (2.10) with the corrected gradient.
 void Simulation::rates_pass() {
   const std::size_t n = p_.size();
   const real support2 = kernel_.support() * kernel_.support();
   const real eta2 = 0.01 * kernel_.h() * kernel_.h();
-  // An optional artificial viscosity enters as the viscosity it is
-  // equivalent to, nu_a = alpha h c0 / (2 (n + 2)) (Monaghan 2005, Rep.
-  // Prog. Phys. 68); the thesis' scheme has alpha = 0.
-  const real nu = case_.fluid.nu + case_.numerics.artificial_viscosity * kernel_.h() * eos_.c0 / 8;
-  const real visc = case_.numerics.viscosity_K * nu * eos_.rho0;
+  const real visc = viscous_coefficient();
   const Vec2 g = case_.gravity;
   // Optional density diffusion (delta-SPH, Molteni & Colagrossi 2009) with
   // the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):

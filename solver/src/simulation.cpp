@@ -36,6 +36,7 @@ Simulation::Simulation(const Case& c)
                     case_.numerics.neighbour_skin * kernel_.support());
   search_.rebuild(p_);
   place_walls(0);
+  place_bodies();
   evaluate();
 }
 
@@ -43,6 +44,15 @@ void Simulation::build_particles() {
   const real dx = case_.dx;
   for (std::size_t w = 0; w < case_.walls.size(); ++w)
     for (Vec2 r : wall_lattice(case_.walls[w], dx)) p_.add(ParticleKind::wall, static_cast<int>(w), r, eos_.rho0);
+  build_bodies();
+  // Fluid keeps clear of the walls and of where the bodies start.
+  std::vector<WallSpec> solids = case_.walls;
+  for (const auto& b : bodies_) {
+    WallSpec s;
+    s.points = b.initial_polygon();
+    s.closed = true;
+    solids.push_back(std::move(s));
+  }
   // Fluid starts hydrostatic: each region's free surface is its top.
   // Overlapping regions share lattice points: each point is filled once.
   std::unordered_set<long long> filled;
@@ -52,7 +62,7 @@ void Simulation::build_particles() {
   for (const auto& region : case_.fluid_regions) {
     real top = region.polygon.front().z;
     for (auto q : region.polygon) top = std::max(top, q.z);
-    for (Vec2 r : fluid_lattice(region, case_.walls, dx)) {
+    for (Vec2 r : fluid_lattice(region, solids, dx)) {
       if (!filled.insert(key(r)).second) continue;
       const real p_hydro = eos_.rho0 * std::abs(case_.gravity.z) * (top - r.z);
       p_.add(ParticleKind::fluid, -1, r, eos_.density(p_hydro));
@@ -84,6 +94,7 @@ void Simulation::evaluate() {
   { Stopwatch s(times_.volume); volume_pass(); }
   { Stopwatch s(times_.correction); correction_pass(); }
   { Stopwatch s(times_.rates); rates_pass(); }
+  { Stopwatch s(times_.rates); body_force_pass(); }
 }
 
 void Simulation::equation_of_state_pass() {
@@ -128,6 +139,8 @@ void Simulation::advance() {
       p_.rho[i] += half * p_.drho[i];
     }
     place_walls(time_ + half);
+    for (auto& b : bodies_) b.predict(half);
+    place_bodies();
   }
   evaluate();
   {
@@ -145,6 +158,8 @@ void Simulation::advance() {
     time_ += dt_;
     ++step_;
     place_walls(time_);
+    for (auto& b : bodies_) b.correct(dt_);
+    place_bodies();
   }
   const int every = case_.numerics.density_filter_interval;
   if (every > 0 && step_ % every == 0) {
@@ -243,6 +258,7 @@ void Simulation::save_state(std::ostream& out) const {
   put_vec(out, p_.kind);
   put_vec(out, p_.group);
   put_vec(out, p_.id);
+  for (const auto& b : bodies_) b.save(out);
 }
 
 void Simulation::load_state(std::istream& in) {
@@ -254,12 +270,14 @@ void Simulation::load_state(std::istream& in) {
   get_vec(in, p_.kind);
   get_vec(in, p_.group);
   get_vec(in, p_.id);
+  for (auto& b : bodies_) b.load(in);
   if (!in) throw std::runtime_error("checkpoint is truncated");
   const std::size_t n = p_.x.size();
   p_.resize(n);
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n);
   search_.rebuild(p_);
   place_walls(time_);
+  place_bodies();
   evaluate();
 }
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "wecopt/solver/body_spec.hpp"
 #include "wecopt/solver/motion.hpp"
 #include "wecopt/solver/vec2.hpp"
 
@@ -78,6 +79,7 @@ struct Case {
   std::vector<WallSpec> walls;
   std::vector<FluidRegion> fluid_regions;
   std::vector<GaugeSpec> gauges;
+  std::vector<BodySpec> bodies;
   std::optional<Vec2> domain_min, domain_max;  // particles leaving it are lost
 
   // Set by a waves section: wave celerity c_w in (2.14), and the largest

@@ -16,8 +16,8 @@ class NeighbourSearch {
   // Particles outside [lo, hi] are marked lost by the caller before a rebuild.
   void configure(Vec2 lo, Vec2 hi, real support, real skin);
 
-  // Sorts `p` by cell and rebuilds every list. Wall particles list only
-  // fluid and body neighbours: walls never interact with walls.
+  // Sorts `p` by cell and rebuilds every list. Wall and body particles list
+  // only fluid neighbours: solids interact through the fluid alone.
   void rebuild(ParticleSet& p);
   // True when the lists no longer cover every pair within the support.
   bool needs_rebuild(const ParticleSet& p) const;

@@ -4,7 +4,9 @@
 //   1. neighbour lists (rebuilt only when particles moved half the skin)
 //   2. evaluate: equation of state, number-density volumes and wall
 //      pressure (Adami et al. 2012), CSPH correction, continuity and momentum
-//   3. predictor half step, walls moved, evaluate again, corrector
+//   3. predictor half step, walls moved, evaluate again, corrector; rigid
+//      bodies take the same half and full steps with the loads the fluid
+//      puts on them (rigid_body.hpp)
 //   4. Shepard density filter every N steps
 //   5. VFS on free-surface particles, APD inside the fluid
 //   6. lost particles, stability checks
@@ -51,6 +53,7 @@ class Simulation final : public SimulationView {
   PointSample sample_point(Vec2 r) const override;
   double surface_elevation(double x) const override;
   double vorticity(std::size_t i) const override;
+  const std::vector<RigidBody>& bodies() const override { return bodies_; }
 
   const KernelQuintic& kernel() const { return kernel_; }
   const NeighbourSearch& neighbours() const { return search_; }
@@ -74,6 +77,10 @@ class Simulation final : public SimulationView {
   void volume_pass();
   void correction_pass();
   void rates_pass();
+  void body_force_pass();  // body_coupling.cpp
+  void place_bodies();     // body_coupling.cpp
+  void build_bodies();     // body_coupling.cpp
+  real viscous_coefficient() const;
   void density_filter_pass();
   void surface_pass();
   void mark_lost_and_check();
@@ -84,6 +91,7 @@ class Simulation final : public SimulationView {
   TaitEquationOfState eos_;
   NeighbourSearch search_;
   ParticleSet p_;
+  std::vector<RigidBody> bodies_;
   std::vector<real> scratch_a_, scratch_b_, scratch_c_;
   PassTimes times_;
   double time_ = 0, dt_ = 0, dt_first_ = 0;

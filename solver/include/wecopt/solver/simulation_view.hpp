@@ -5,6 +5,7 @@
 
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/particles.hpp"
+#include "wecopt/solver/rigid_body.hpp"
 
 namespace wecopt {
 
@@ -33,6 +34,11 @@ class SimulationView {
   virtual double surface_elevation(double x) const = 0;
   // Vorticity of particle i, sum_j V_j (u_j - u_i) x (B_i grad_i W_ij).
   virtual double vorticity(std::size_t i) const = 0;
+  // The case's rigid bodies, in the order of its "bodies" array.
+  virtual const std::vector<RigidBody>& bodies() const {
+    static const std::vector<RigidBody> none;
+    return none;
+  }
 };
 
 }  // namespace wecopt
