@@ -2,7 +2,7 @@
 //   {"name", "polygon": [[x, z], ...] | "rectangle": {"min", "max"},
 //    "density" (kg/m^3) | "mass" (kg per metre of width), "inertia",
 //    "dof": "heave" | "roll" | "free", "hinge": [x, z] (roll),
-//    "initial_angle_deg", "shell_layers", "pto": {"damping", "stiffness"},
+//    "initial_angle_deg", "initial_velocity": [u, w], "shell_layers", "pto": {"damping", "stiffness"},
 //    "analysis": {"from_time", "wave_height", "wave_period", "water_depth",
 //                 "metacentric_height"}}
 #include <cmath>
@@ -78,6 +78,13 @@ void read_body(FieldReader& r, std::size_t index, Case& c) {
     r.fail("hinge", "is allowed only with dof \"roll\"; a heave or free body moves about its centre of mass");
   }
   b.initial_angle = r.number("initial_angle_deg", 0.0, -90.0, 90.0) * std::numbers::pi / 180;
+  if (r.has("initial_velocity")) {
+    b.initial_velocity = r.point("initial_velocity");
+    if (b.dof == BodyFreedom::roll)
+      r.fail("initial_velocity", "is allowed only with dof \"heave\" or \"free\"; a rolling body starts at rest");
+    else if (b.dof == BodyFreedom::heave && b.initial_velocity.x != 0)
+      r.fail("initial_velocity", "must be [0, w] for dof \"heave\": the body moves vertically only");
+  }
   b.shell_layers = static_cast<int>(r.integer("shell_layers", 0, 0, 20));
   if (r.has("pto")) {
     if (b.dof == BodyFreedom::roll) {
@@ -108,9 +115,13 @@ void read_body(FieldReader& r, std::size_t index, Case& c) {
 }
 
 void check_bodies(FieldReader& r, const Case& c) {
+  // The tank: the extent of its walls and water.
   Vec2 lo{inf, inf}, hi{-inf, -inf};
+  auto grow = [&](Vec2 p) { lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)}, hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)}; };
   for (const auto& w : c.walls)
-    for (auto p : w.points) lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)}, hi = {std::max(hi.x, p.x), std::max(hi.z, p.z)};
+    for (auto p : w.points) grow(p);
+  for (const auto& f : c.fluid_regions)
+    for (auto p : f.polygon) grow(p);
   for (std::size_t i = 0; i < c.bodies.size(); ++i) {
     const BodySpec& b = c.bodies[i];
     const std::string at = "bodies/" + std::to_string(i);

@@ -56,6 +56,7 @@ RigidBody::RigidBody(BodySpec spec, const std::vector<Vec2>& filled, std::vector
   for (auto p : made) initial_.push_back(pivot + rotate(p - pivot, theta0_));
   com0_ = pivot + rotate(com_rest - pivot, theta0_);
   ref0_ = ref_ = ref_n_ = roll ? pivot : com0_;
+  if (!roll) vel_ = vel_n_ = spec_.initial_velocity;
   update_rates();
 }
 

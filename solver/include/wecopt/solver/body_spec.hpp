@@ -41,6 +41,7 @@ struct BodySpec {
   BodyFreedom dof = BodyFreedom::heave;
   std::optional<Vec2> hinge;         // roll only
   double initial_angle = 0;          // rad, counter-clockwise, about the hinge or the centre of mass
+  Vec2 initial_velocity;             // m/s, of the centre of mass (heave: vertical only; not for roll)
   int shell_layers = 0;              // 0: the whole polygon is filled with particles
   PowerTakeOff pto;
   BodyAnalysis analysis;
