@@ -7,6 +7,7 @@
 #include <map>
 #include <numbers>
 
+#include "wecopt/solver/error.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/run.hpp"
 #include "wecopt/solver/simulation.hpp"
@@ -84,6 +85,31 @@ TEST(BodiesInFluid, HingedBodyKeepsItsHingeAndRollsBack) {
   // Buoyancy rights the box: after 0.3 s (about a third of its period) it
   // has turned back from 10 degrees.
   EXPECT_LT(b.angle(), 10 * std::numbers::pi / 180 - 0.02);
+}
+
+TEST(BodiesInFluid, SeveralBodiesInOneCase) {
+  // Two boxes placed as mirror images about the tank's middle (x = 0.3 m,
+  // a lattice line): at t = 0 their loads are mirror images too.
+  json c = tank_with({{"name", "left"}, {"rectangle", box_json(0.1, 0.26, 0.1, 0.1)}, {"density", 500}, {"dof", "heave"}},
+                     0.02, 0.05);
+  c["bodies"].push_back({{"name", "right"}, {"rectangle", box_json(0.4, 0.26, 0.1, 0.1)}, {"density", 700}, {"dof", "free"}});
+  Simulation sim(parse_case(c));
+  ASSERT_EQ(sim.bodies().size(), 2u);
+  const auto& p = sim.particles();
+  std::size_t count[2] = {0, 0};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == ParticleKind::body) ++count[p.group[i]];
+  EXPECT_EQ(count[0], 25u);  // 5 x 5 lattice points in each 0.1 m box at dx = 0.02
+  EXPECT_EQ(count[1], 25u);
+  const auto &left = sim.bodies()[0], &right = sim.bodies()[1];
+  EXPECT_GT(left.fluid_force().z, 0.0);  // buoyancy
+  EXPECT_NEAR(left.fluid_force().z, right.fluid_force().z, 1e-9 * left.fluid_force().z);
+  EXPECT_NEAR(left.fluid_force().x, -right.fluid_force().x, 1e-9 * left.fluid_force().z);
+  for (int k = 0; k < 10; ++k) sim.advance();
+  EXPECT_EQ(left.velocity().x, 0.0);  // heave only
+  EXPECT_TRUE(std::isfinite(right.velocity().x + right.velocity().z + right.angular_velocity()));
+  c["bodies"][1]["name"] = "left";
+  EXPECT_THROW(parse_case(c), CaseError);
 }
 
 TEST(BodiesInFluid, FluidAndBodyExchangeMomentumWithoutLoss) {
