@@ -203,6 +203,7 @@ Case parse_case(const nlohmann::json& j) {
   }
   r.array("walls", !r.has("tank") && !section_geometry, [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
+  r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
   if (r.has("domain"))
     r.object("domain", true, [&](FieldReader& d) {
       c.domain_min = d.point("min");
@@ -214,6 +215,7 @@ Case parse_case(const nlohmann::json& j) {
   if (errors.empty() && c.fluid_regions.empty())
     r.fail("fluid_regions", "is empty: a case needs at least one fluid region (or a section that makes them)");
   if (errors.empty()) check_consistency(r, c);
+  if (errors.empty()) check_bodies(r, c);
   if (!errors.empty()) throw CaseError(errors);
   return c;
 }
