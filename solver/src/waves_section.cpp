@@ -137,13 +137,13 @@ double paddle_reach(const Case& c, const Paddle& p, const Target& t) {
   return front + arm * std::sin(std::min(std::atan(stroke / t.depth), std::numbers::pi / 2));
 }
 
-void check_target(FieldReader& r, const Case& c, const Target& t, const std::string& key) {
-  if (!r.boolean("allow_breaking", false) && t.height > 0) {
+void check_target(FieldReader& r, const Case& c, const Target& t, const std::string& key, bool allow_breaking,
+                  double per_height) {
+  if (!allow_breaking && t.height > 0) {
     if (auto why = waves::breaking_violation(t.height, t.wavelength, t.depth))
       r.fail(key, *why + (t.regular ? "" : " (irregular sea: its Hm0 at the peak wavelength)") +
                       "; set \"allow_breaking\": true to run a breaking wave on purpose");
   }
-  const double per_height = r.number("min_particles_per_height", 8.0, 1.0, 1000.0);
   if (t.height / c.dx < per_height)
     r.fail(key, "the wave height " + num(t.height) + " m spans " + num(t.height / c.dx) + " particles at dx = " +
                     num(c.dx) + " m; at least " + num(per_height) + " are needed: dx must be <= " +
@@ -208,6 +208,9 @@ void read_waves_section(FieldReader& r, Case& c) {
     if (auto m = std::dynamic_pointer_cast<const PaddleMotion>(c.walls[i].motion)) paddles.push_back({i, m});
   if (paddles.empty()) {
     r.fail("", "no wall has a \"flap\" or \"piston\" motion: a waves section needs a paddle to drive");
+    for (const char* key : {"regular", "irregular", "depth", "allow_breaking", "min_particles_per_height",
+                            "flap_kinematics", "damping_zones", "energy_windows"})
+      r.raw(key);
     return;
   }
   // Depth at the paddle: from the flap's hinge, or the bottom of the water.
@@ -219,6 +222,9 @@ void read_waves_section(FieldReader& r, Case& c) {
   const bool regular = r.has("regular");
   if (regular == r.has("irregular")) {
     r.fail("", "needs exactly one of \"regular\" or \"irregular\"");
+    for (const char* key : {"regular", "irregular", "allow_breaking", "min_particles_per_height", "flap_kinematics",
+                            "damping_zones", "energy_windows"})
+      r.raw(key);
     return;
   }
   bool ok = false;
@@ -233,8 +239,13 @@ void read_waves_section(FieldReader& r, Case& c) {
                                   "small_angle"
                               ? waves::FlapKinematics::small_angle
                               : waves::FlapKinematics::exact_rotation;
-  if (!ok) return;
-  check_target(r, c, t, regular ? "regular" : "irregular");
+  const bool allow_breaking = r.boolean("allow_breaking", false);
+  const double per_height = r.number("min_particles_per_height", 8.0, 1.0, 1000.0);
+  if (!ok) {  // the rest depends on the wave; mark it read so it is not reported as unknown
+    r.raw("damping_zones"), r.raw("energy_windows");
+    return;
+  }
+  check_target(r, c, t, regular ? "regular" : "irregular", allow_breaking, per_height);
 
   double reach = -inf;
   for (auto& p : paddles) {

@@ -97,3 +97,16 @@ TEST_F(WavesSection, RefusesABadSpectrumBand) {
   j["waves"]["irregular"]["band"] = {2.0, 0.5};
   EXPECT_TRUE(names(errors_of(j), "/waves/irregular/band", "0 < f_low < f_high"));
 }
+
+TEST_F(WavesSection, ABadWaveDoesNotMakeTheOtherFieldsUnknown) {
+  for (bool both : {false, true}) {
+    auto j = deep_tank(0.1);
+    j["waves"]["regular"]["period"] = 0.6;  // both period and wavelength: the wave cannot be read
+    if (both) j["waves"]["irregular"] = {{"peak_frequency", 1.0}};
+    j["waves"]["allow_breaking"] = true;
+    j["waves"]["damping_zones"] = {{{"x0", 1.5}, {"x1", 2.5}}};
+    const auto e = errors_of(j);
+    EXPECT_FALSE(e.empty());
+    for (const auto& err : e) EXPECT_EQ(err.message.find("not a known field"), std::string::npos) << format_errors(e);
+  }
+}
