@@ -69,9 +69,6 @@ RollDecay analyse_roll_decay(const std::vector<double>& t_all, const std::vector
   RollDecay r;
   const auto [t, a] = cut(t_all, angle_all, from_time, t_all.empty() ? 0 : t_all.back());
   if (t.size() < 8) return r;
-  const std::size_t tail = t.size() - t.size() / 4;
-  for (std::size_t i = tail; i < t.size(); ++i) r.equilibrium += a[i];
-  r.equilibrium /= static_cast<double>(t.size() - tail);
   // Single rolls: the extremum between successive crossings of the
   // equilibrium (the first from the record's start), refined by a parabola.
   std::vector<double> up;

@@ -27,7 +27,7 @@ struct Window {
 Window analysis_window(const std::vector<double>& t, double from_time, std::optional<double> period);
 
 struct RollDecay {
-  double equilibrium = 0;               // rad, the mean of the record's last quarter
+  double equilibrium = 0;               // rad: the angle of the polygon as given (a symmetric body's rest)
   std::vector<double> amplitudes;       // deg, |extremum - equilibrium| of each single roll
   double period_fft = 0;                // s, the dominant tone of the record
   double period_crossings = 0;          // s, mean spacing of up-crossings
