@@ -21,7 +21,7 @@ std::vector<Route> api_routes() {
                              "queued, running, succeeded, failed or cancelled"};
   return {
       {"GET", "/health", "Liveness, solver version and queue counts", {}, {200}, false, h::health},
-      {"POST", "/studies", "Submit a study: {name, description?, kind?: \"list\", cases: [case, ...]}",
+      {"POST", "/studies", "Submit a study: a named list of cases {name, description?, kind?: \"list\", cases: [case or {case, variables}, ...]}, or a study with a device and a method (grid, list, nlopt, surrogate; docs/studies.md)",
        {{"Idempotency-Key", "header", "string",
          "a retried POST with the same key and body returns the first study"}},
        {200, 201, 400, 413, 422}, true, h::create_study},
@@ -60,6 +60,12 @@ std::vector<Route> api_routes() {
       {"GET", "/cases/{id}/artifacts/{name}", "Download a file of a finished case",
        {id, {"name", "path", "string", "file name, e.g. results.h5", true}}, {200, 404}, false,
        h::get_artifact},
+      {"GET", "/devices", "Device kinds: the variables a study may vary (with their ranges) and the figures",
+       {}, {200}, false, h::list_devices},
+      {"POST", "/preview",
+       "Draw a case before it runs: SVG of its walls, initial particles and gauges. The body is "
+       "one case, or a study whose first design is drawn; either is checked as when submitted",
+       {}, {200, 400, 413}, true, h::preview, "image/svg+xml"},
   };
 }
 

@@ -161,6 +161,7 @@ void Simulation::advance() {
     for (auto& b : bodies_) b.correct(dt_);
     place_bodies();
   }
+  damping_pass();
   const int every = case_.numerics.density_filter_interval;
   if (every > 0 && step_ % every == 0) {
     Stopwatch s(times_.filter);

@@ -23,12 +23,14 @@ class Store;
 namespace wecopt::server {
 
 class WorkerPool;
+class StudyEngine;
 
 struct ApiContext {
   db::Store& store;
   WorkerPool& pool;
   std::filesystem::path data_dir;
   int max_cases_per_study = 10000;
+  StudyEngine* studies = nullptr;  // drives grid, design-list, nlopt and surrogate studies
 };
 
 struct Parameter {
@@ -47,6 +49,7 @@ struct Route {
   std::vector<int> statuses;  // every status the handler can answer
   bool takes_json_body = false;
   std::function<void(ApiContext&, const httplib::Request&, httplib::Response&)> handler;
+  std::string success_type = "application/json";  // media type of 2xx answers
 };
 
 constexpr const char* api_prefix = "/api/v1";

@@ -57,6 +57,7 @@ struct Numerics {
   double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
   double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
   double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
+  bool vfs_symmetric = false;       // momentum-conserving VFS; false: (2.12) as printed
 };
 
 enum class GaugeKind { elevation, point };
@@ -64,6 +65,13 @@ struct GaugeSpec {
   std::string name;
   GaugeKind kind = GaugeKind::elevation;
   double x = 0, z = 0;
+};
+
+// Passive absorption (2.23)-(2.24): fluid velocities in x0 <= x <= x1 (or
+// x1 <= x <= x0) are scaled each step by 1 - dt beta ((x - x0)/(x1 - x0))^2.
+struct DampingZone {
+  double x0 = 0, x1 = 0;
+  double beta = 10;
 };
 
 struct Case {
@@ -86,6 +94,7 @@ struct Case {
   // group velocity for the c0 rule. Zero without waves.
   double wave_celerity = 0;
   double max_group_velocity = 0;
+  std::vector<DampingZone> damping_zones;
   // Monitors added by sections (devices, wave analysis): each run makes
   // its own, so one Case can be run many times.
   std::vector<std::function<std::shared_ptr<Monitor>(const Case&)>> monitors;

@@ -83,6 +83,8 @@ class Simulation final : public SimulationView {
   real viscous_coefficient() const;
   void density_filter_pass();
   void surface_pass();
+  void symmetric_vfs(const std::vector<real>& kernel_sum);
+  void damping_pass();  // damping_zone.cpp
   void mark_lost_and_check();
   double next_dt() const;
 
@@ -92,7 +94,7 @@ class Simulation final : public SimulationView {
   NeighbourSearch search_;
   ParticleSet p_;
   std::vector<RigidBody> bodies_;
-  std::vector<real> scratch_a_, scratch_b_, scratch_c_;
+  std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   PassTimes times_;
   double time_ = 0, dt_ = 0, dt_first_ = 0;
   long step_ = 0;
