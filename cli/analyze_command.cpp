@@ -113,6 +113,10 @@ int analyze_main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "wecopt analyze: %s\n", e.what());
     return 1;
+  } catch (...) {  // HDF5's exceptions are not std::exceptions
+    std::fprintf(stderr, "wecopt analyze: cannot read %s (is the run still writing it?)\n",
+                 (root / "results.h5").string().c_str());
+    return 1;
   }
 }
 
