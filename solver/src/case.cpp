@@ -1,5 +1,6 @@
 #include "wecopt/solver/case.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -19,8 +20,13 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double max_particles = 5e6;
 
-std::vector<std::pair<std::string, CaseSection>>& sections() {
-  static std::vector<std::pair<std::string, CaseSection>> s;
+struct RegisteredSection {
+  std::string key;
+  CaseSection read;
+  int stage = 0;
+};
+std::vector<RegisteredSection>& sections() {
+  static std::vector<RegisteredSection> s;
   return s;
 }
 std::mutex& sections_mutex() {
@@ -150,14 +156,19 @@ void check_consistency(FieldReader& r, Case& c) {
 
 }  // namespace
 
-void register_case_section(const std::string& key, CaseSection section) {
+void register_case_section(const std::string& key, CaseSection section, int stage) {
   std::lock_guard lock(sections_mutex());
-  for (auto& [k, s] : sections())
-    if (k == key) {
-      s = std::move(section);
+  auto& all = sections();
+  for (auto& s : all)
+    if (s.key == key) {
+      s.read = std::move(section);
+      s.stage = stage;
       return;
     }
-  sections().emplace_back(key, std::move(section));
+  // Kept sorted by stage; equal stages stay in registration order.
+  auto at = std::upper_bound(all.begin(), all.end(), stage,
+                             [](int st, const RegisteredSection& s) { return st < s.stage; });
+  all.insert(at, RegisteredSection{key, std::move(section), stage});
 }
 
 Case parse_case(const nlohmann::json& j) {
@@ -182,13 +193,13 @@ Case parse_case(const nlohmann::json& j) {
   r.object("numerics", false, [&](FieldReader& n) { read_numerics(n, c.numerics); });
   // A section (e.g. "device") may build the geometry itself: walls and
   // fluid regions are then optional here, and checked once it has run.
-  std::vector<std::pair<std::string, CaseSection>> extra;
+  std::vector<RegisteredSection> extra;
   {
     std::lock_guard lock(sections_mutex());
     extra = sections();
   }
   bool section_geometry = false;
-  for (const auto& [key, section] : extra) section_geometry = section_geometry || r.has(key);
+  for (const auto& s : extra) section_geometry = section_geometry || r.has(s.key);
   r.array("fluid_regions", !section_geometry, [&](FieldReader& f, std::size_t) { read_fluid_region(f, c); });
   if (r.has("tank")) {
     r.object("tank", true, [&](FieldReader& t) {
@@ -208,8 +219,8 @@ Case parse_case(const nlohmann::json& j) {
       c.domain_min = d.point("min");
       c.domain_max = d.point("max");
     });
-  for (auto& [key, section] : extra)
-    if (r.has(key)) r.object(key, true, [&](FieldReader& s) { section(s, c); });
+  for (auto& s : extra)
+    if (r.has(s.key)) r.object(s.key, true, [&](FieldReader& f) { s.read(f, c); });
   r.finish();
   if (errors.empty() && c.fluid_regions.empty())
     r.fail("fluid_regions", "is empty: a case needs at least one fluid region (or a section that makes them)");

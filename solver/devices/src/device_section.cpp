@@ -41,11 +41,13 @@ void set_wave_speeds(Case& c, IncidentWave wave, double depth) {
 }
 
 void register_devices() {
+  // Stage -1: the device builds the paddle wall before the waves section
+  // (stage 0) looks for paddles to drive.
   register_case_section("device", [](FieldReader& r, Case& c) {
     const std::string kind = r.string("kind", std::nullopt, {"owc", "overtopping"});
     if (kind == "owc") read_owc_device(r, c);
     else if (kind == "overtopping") read_overtopping_device(r, c);
-  });
+  }, -1);
 }
 
 }  // namespace wecopt::devices

@@ -97,10 +97,13 @@ struct Case {
 };
 
 // A section of a case file owned by another module (e.g. "waves",
-// "device"). Sections run after the core fields, in registration order;
-// a section may add walls, fluid regions, gauges and monitors.
+// "device"). Sections run after the core fields, by `stage` and then in
+// registration order; a section may add walls, fluid regions, gauges and
+// monitors. A section that builds geometry (a device) uses a stage below
+// 0, so that sections that act on the walls (the waves section drives the
+// paddle walls) see them whatever the order of registration.
 using CaseSection = std::function<void(FieldReader&, Case&)>;
-void register_case_section(const std::string& key, CaseSection section);
+void register_case_section(const std::string& key, CaseSection section, int stage = 0);
 
 // Reads and validates a case. Throws CaseError naming every bad field.
 Case parse_case(const nlohmann::json& j);
