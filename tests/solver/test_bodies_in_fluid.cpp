@@ -57,7 +57,7 @@ TEST(BodiesInFluid, FloatsAtTheDraftItsDensityGives) {
   }
   const double centre = sum / samples;
   // Tolerance 0.25 dx = 5 mm: on the lattice the body's surface is known to
-  // dx / 2 (measured: 2.3 mm high, the fluid sees the body slightly deeper).
+  // dx / 2 (measured: 2.6 mm low).
   EXPECT_NEAR(centre, centre_expected, 0.25 * dx) << "draft " << h - (centre - 0.05) << " m, Archimedes " << T;
 }
 
