@@ -14,19 +14,7 @@ constexpr double flume_default_depth = 0.82;  // m, at the flap
 
 nlohmann::json build_overtopping_case(const nlohmann::json& fixed, const nlohmann::json& variables,
                                       const nlohmann::json& sea_state, double dx_fraction) {
-  DeviceCaseParts p = split_fixed(fixed, variables, flume_default_depth);
-  p.device["kind"] = "overtopping";
-  p.device["wave"] = regular_wave(sea_state, "overtopping");
-  const double dx = dx_fraction * p.depth;
-  std::string name = "overtopping";
-  for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
-  char tail[96];
-  std::snprintf(tail, sizeof tail, " H=%.6g T=%.6g dx=%.6g", p.device["wave"]["H"].get<double>(),
-                p.device["wave"]["T"].get<double>(), dx);
-  nlohmann::json c = {{"name", name + tail}, {"dx", dx}, {"end_time", 20.0}, {"write_snapshots", false}};
-  c.update(p.top);
-  c["device"] = p.device;
-  return c;
+  return regular_wave_device_case("overtopping", fixed, variables, sea_state, dx_fraction, flume_default_depth, 20.0);
 }
 
 }  // namespace

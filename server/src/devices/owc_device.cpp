@@ -14,19 +14,7 @@ constexpr double owc_default_depth = 10.0;  // m, Fig. 5.2
 
 nlohmann::json build_owc_case(const nlohmann::json& fixed, const nlohmann::json& variables,
                               const nlohmann::json& sea_state, double dx_fraction) {
-  DeviceCaseParts p = split_fixed(fixed, variables, owc_default_depth);
-  p.device["kind"] = "owc";
-  p.device["wave"] = regular_wave(sea_state, "owc");
-  const double dx = dx_fraction * p.depth;
-  std::string name = "owc";
-  for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
-  char tail[96];
-  std::snprintf(tail, sizeof tail, " H=%.6g T=%.6g dx=%.6g", p.device["wave"]["H"].get<double>(),
-                p.device["wave"]["T"].get<double>(), dx);
-  nlohmann::json c = {{"name", name + tail}, {"dx", dx}, {"end_time", 150.0}, {"write_snapshots", false}};
-  c.update(p.top);
-  c["device"] = p.device;
-  return c;
+  return regular_wave_device_case("owc", fixed, variables, sea_state, dx_fraction, owc_default_depth, 150.0);
 }
 
 }  // namespace

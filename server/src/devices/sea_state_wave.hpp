@@ -1,6 +1,9 @@
 #pragma once
 // The regular wave of a study's sea state, as the devices' "wave" section
 // reads it. The OWC and overtopping tanks generate regular waves only.
+#include <cstdio>
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 #include "wecopt/solver/error.hpp"
@@ -38,6 +41,26 @@ inline DeviceCaseParts split_fixed(const nlohmann::json& fixed, const nlohmann::
   p.depth = p.device.contains("depth") && p.device["depth"].is_number() ? p.device["depth"].get<double>()
                                                                         : default_depth;
   return p;
+}
+
+// The case of one design of a regular-wave device: its "device" section of
+// kind `kind`, a name that says the design, dx from the depth.
+inline nlohmann::json regular_wave_device_case(const char* kind, const nlohmann::json& fixed,
+                                               const nlohmann::json& variables, const nlohmann::json& sea_state,
+                                               double dx_fraction, double default_depth, double end_time) {
+  DeviceCaseParts p = split_fixed(fixed, variables, default_depth);
+  p.device["kind"] = kind;
+  p.device["wave"] = regular_wave(sea_state, kind);
+  const double dx = dx_fraction * p.depth;
+  std::string name = kind;
+  for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
+  char tail[96];
+  std::snprintf(tail, sizeof tail, " H=%.6g T=%.6g dx=%.6g", p.device["wave"]["H"].get<double>(),
+                p.device["wave"]["T"].get<double>(), dx);
+  nlohmann::json c = {{"name", name + tail}, {"dx", dx}, {"end_time", end_time}, {"write_snapshots", false}};
+  c.update(p.top);
+  c["device"] = p.device;
+  return c;
 }
 
 }  // namespace wecopt::server
