@@ -214,7 +214,11 @@ TEST(BodiesInFluid, UndampedAbsorberTakesExactlyZeroPower) {
   const json& f = summary["figures"]["buoy"];
   EXPECT_GT(f["heave_amplitude"].get<double>(), 0.003);  // it moves
   EXPECT_EQ(f["mean_power"].get<double>(), 0.0);
-  for (double p : read_all_series(dir + "/results.h5").at("buoy").at("pto_power")) ASSERT_EQ(p, 0.0);
+  // Held by name: a range-for over a member of the temporary map would dangle.
+  const auto series = read_all_series(dir + "/results.h5");
+  const auto& power = series.at("buoy").at("pto_power");
+  ASSERT_GT(power.size(), 150u);
+  for (double p : power) ASSERT_EQ(p, 0.0);
 }
 
 }  // namespace
