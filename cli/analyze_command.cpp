@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "device_report.hpp"
 #include "wave_run_analysis.hpp"
 #include "wecopt/solver/results_file.hpp"
 
@@ -18,11 +19,14 @@ void analyze_usage(FILE* to) {
                "Analyses every wave gauge of a finished wave-tank run in DIR (results.h5 and\n"
                "summary.json from `wecopt sim`): dominant frequency, harmonics, zero-up-crossing\n"
                "height, Hm0, peak frequency, energy density, RMSE against Stokes second order,\n"
-               "velocity probes, energy windows (3.2) and the two-gauge reflection coefficient.\n"
-               "Prints a table and writes DIR/analysis.json.\n\n"
+               "velocity probes, energy windows (3.2) and the two-gauge reflection coefficient;\n"
+               "and a device's figures of merit: the OWC's EEI (5.7), mean pneumatic power (5.2)\n"
+               "and mean |omega*| in its region, the overtopping rate q and q/sqrt(gH^3) beside\n"
+               "Table 4.1. Prints a table and writes DIR/analysis.json.\n\n"
                "  --spin-up S   discard samples before t = S (default: the wave's arrival at the\n"
                "                farthest gauge at the group velocity, plus 3 periods)\n"
-               "  --until S     discard samples after t = S (default: keep to the end)\n");
+               "  --until S     discard samples after t = S (default: keep to the end)\n"
+               "A device's window is the case's \"analysis\" unless --spin-up/--until replace its ends.\n");
 }
 
 double number_or(const nlohmann::json& j, const char* key) {
@@ -104,10 +108,19 @@ int analyze_main(int argc, char** argv) {
     if (!in) throw std::runtime_error("cannot open " + (root / "summary.json").string() + ": run `wecopt sim` first");
     nlohmann::json summary;
     in >> summary;
-    const auto series = read_all_series((root / "results.h5").string());
-    const auto analysis = analyze_wave_run(series, summary.at("figures"), options);
+    const auto& figures = summary.at("figures");
+    const auto device = device_report(dir, figures, options.spin_up, options.until);
+    nlohmann::json analysis = nlohmann::json::object();
+    // A device run with no waves section has no wave to analyse; any other run must have one.
+    if (figures.contains("paddle") || device.empty())
+      analysis = analyze_wave_run(read_all_series((root / "results.h5").string()), figures, options);
+    if (!device.empty()) analysis["devices"] = device;
     std::ofstream(root / "analysis.json") << analysis.dump(1) << "\n";
-    print_table(analysis);
+    if (analysis.contains("wave")) print_table(analysis);
+    if (!device.empty()) {
+      std::printf("\n");
+      print_device_report(device);
+    }
     std::printf("\nwritten to %s\n", (root / "analysis.json").string().c_str());
     return 0;
   } catch (const std::exception& e) {

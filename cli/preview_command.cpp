@@ -4,9 +4,9 @@
 #include <string>
 
 #include "commands.hpp"
-#include "wecopt/devices/case_preview.hpp"
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/error.hpp"
+#include "wecopt/solver/geometry_svg.hpp"
 
 namespace wecopt::cli {
 
@@ -15,7 +15,8 @@ void preview_usage(FILE* to) {
   std::fprintf(to,
                "usage: wecopt preview CASE.json --out FILE.svg [--width PIXELS]\n\n"
                "Draws what the case will simulate, without running it: the wall lines and the\n"
-               "initial particles (fluid blue, fixed walls grey, moving walls orange), gauges in red.\n"
+               "initial particles (fluid blue, fixed walls grey, moving walls orange, bodies purple),\n"
+               "gauges in red; the same picture as POST /api/v1/preview (geometry_svg).\n"
                "Exit status: 0 written, 2 bad case or usage, 1 cannot write the file.\n");
 }
 }  // namespace
@@ -60,16 +61,20 @@ int preview_main(int argc, char** argv) {
   }
   try {
     const Case c = load_case_file(case_path);
-    devices::PreviewCounts n;
-    const std::string svg = devices::case_preview_svg(c, width, &n);
+    GeometrySvgOptions options;
+    options.width_px = width;
+    // A file on disk, not a response to send: draw every particle.
+    options.max_particles = 20'000'000;
+    GeometrySvgCounts n;
+    const std::string svg = geometry_svg(c, options, &n);
     std::ofstream f(out);
     f << svg;
     if (!f) {
       std::fprintf(stderr, "wecopt preview: cannot write %s\n", out.c_str());
       return 1;
     }
-    std::printf("%s: %zu fluid, %zu wall, %zu moving-wall particles drawn to %s\n", c.name.c_str(), n.fluid, n.wall,
-                n.moving_wall, out.c_str());
+    std::printf("%s: %zu fluid, %zu fixed-wall, %zu moving-wall, %zu body particles drawn to %s\n", c.name.c_str(),
+                n.fluid, n.fixed_wall, n.moving_wall, n.body, out.c_str());
     return 0;
   } catch (const CaseError& e) {
     std::fprintf(stderr, "wecopt preview: %s is not a valid case:\n%s", case_path.c_str(), format_errors(e.errors()).c_str());

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <unordered_set>
 
 #include "wecopt/solver/geometry.hpp"
+#include "wecopt/solver/simulation.hpp"
 
 namespace wecopt {
 namespace {
@@ -53,7 +53,7 @@ double polyline_length(const std::vector<Vec2>& p, bool closed) {
 
 }  // namespace
 
-std::string geometry_svg(const Case& c, const GeometrySvgOptions& options) {
+std::string geometry_svg(const Case& c, const GeometrySvgOptions& options, GeometrySvgCounts* counts) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   Vec2 lo{inf, inf}, hi{-inf, -inf};
   auto grow = [&](Vec2 p, double margin) {
@@ -84,25 +84,30 @@ std::string geometry_svg(const Case& c, const GeometrySvgOptions& options) {
   out += "<title>" + xml_escaped(c.name) + ": walls, initial particles and gauges</title>";
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>";
 
-  std::size_t fluid_count = 0, wall_count = 0;
+  GeometrySvgCounts n;
   if (particles) {
-    out += "<g fill=\"#8a8f98\">";
-    for (const auto& w : c.walls)
-      for (Vec2 r : wall_lattice(w, c.dx)) {
-        append(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"/>", f.px(r.x), f.pz(r.z), radius);
-        ++wall_count;
+    const Simulation sim(c);
+    const auto& p = sim.particles();
+    enum Layer { fixed_wall, moving_wall, body, fluid };
+    auto layer_of = [&](std::size_t i) {
+      switch (p.kind[i]) {
+        case ParticleKind::fluid: return fluid;
+        case ParticleKind::body: return body;
+        default: return c.walls[static_cast<std::size_t>(p.group[i])].motion ? moving_wall : fixed_wall;
       }
-    out += "</g><g fill=\"#2b7bb9\">";
-    // Overlapping regions share lattice points, as in the solver's set-up.
-    std::unordered_set<long long> filled;
-    for (const auto& region : c.fluid_regions)
-      for (Vec2 r : fluid_lattice(region, c.walls, c.dx)) {
-        const long long key = std::lround(r.x / c.dx - 0.5) * 4294967296LL + std::lround(r.z / c.dx - 0.5);
-        if (!filled.insert(key).second) continue;
-        append(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"/>", f.px(r.x), f.pz(r.z), radius);
-        ++fluid_count;
+    };
+    const char* colour[] = {"#8a8f98", "#e67e22", "#8e44ad", "#2b7bb9"};
+    std::size_t* tally[] = {&n.fixed_wall, &n.moving_wall, &n.body, &n.fluid};
+    for (int layer : {fixed_wall, moving_wall, body, fluid}) {
+      out += std::string("<g fill=\"") + colour[layer] + "\">";
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.kind[i] == ParticleKind::lost || layer_of(i) != layer) continue;
+        append(out, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.2f\"/>", f.px(p.x[i]), f.pz(p.z[i]), radius);
+        ++*tally[layer];
       }
-    out += "</g>";
+      out += "</g>";
+    }
+    n.particles_drawn = true;
   } else {
     out += "<g fill=\"#2b7bb9\" fill-opacity=\"0.6\">";
     for (const auto& region : c.fluid_regions) {
@@ -140,11 +145,14 @@ std::string geometry_svg(const Case& c, const GeometrySvgOptions& options) {
 
   append(out, "<text x=\"%.0f\" y=\"%.0f\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#1b1f24\">",
          pad, height_px - 6);
-  if (particles)
-    append(out, "dx = %g m: %zu fluid and %zu wall particles", c.dx, fluid_count, wall_count);
-  else
+  if (particles) {
+    append(out, "dx = %g m: %zu fluid and %zu wall particles", c.dx, n.fluid, n.fixed_wall + n.moving_wall);
+    if (n.moving_wall) append(out, " (%zu moving, orange)", n.moving_wall);
+    if (n.body) append(out, ", %zu body particles (purple)", n.body);
+  } else
     append(out, "dx = %g m: about %.0f particles, drawn as outlines", c.dx, estimate);
-  out += "</text></svg>";
+  out += "</text></svg>\n";
+  if (counts) *counts = n;
   return out;
 }
 

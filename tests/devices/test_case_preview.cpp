@@ -1,8 +1,9 @@
-// The geometry preview draws exactly the particles a run starts with.
+// The geometry preview (geometry_svg, shared by `wecopt preview` and the
+// service) draws exactly the particles a device run starts with.
 #include <gtest/gtest.h>
 
 #include "device_cases.hpp"
-#include "wecopt/devices/case_preview.hpp"
+#include "wecopt/solver/geometry_svg.hpp"
 #include "wecopt/solver/simulation.hpp"
 
 using namespace wecopt;
@@ -15,21 +16,24 @@ std::size_t occurrences(const std::string& s, const std::string& what) {
 }
 }  // namespace
 
-TEST(CasePreview, DrawsEveryInitialParticleAndWall) {
+TEST(CasePreview, DrawsEveryInitialParticleAndWallOfADevice) {
   auto j = owc_case_json(1.0, {{"front_wall_x", 50}, {"toe_x", 42.5}, {"tank_length", 60}, {"wall_thickness", 2.0},
                                {"paddle", {{"motion", {{"type", "translation"}, {"amplitude", {1.0, 0}}, {"period", 8}}}}}});
   j["gauges"] = {{{"name", "incident"}, {"x", 20.0}}};
   const Case c = parse_device_case(j);
-  devices::PreviewCounts n;
-  const std::string svg = devices::case_preview_svg(c, 1200, &n);
+  GeometrySvgOptions o;
+  o.width_px = 1200;
+  GeometrySvgCounts n;
+  const std::string svg = geometry_svg(c, o, &n);
   const Simulation sim(c);
   const auto& p = sim.particles();
+  ASSERT_TRUE(n.particles_drawn);
   EXPECT_EQ(n.fluid, p.count(ParticleKind::fluid));
-  EXPECT_EQ(n.wall + n.moving_wall, p.count(ParticleKind::wall));
+  EXPECT_EQ(n.fixed_wall + n.moving_wall, p.count(ParticleKind::wall));
   EXPECT_GT(n.moving_wall, 0u);  // the paddle
   EXPECT_EQ(occurrences(svg, "<circle"), p.size());
   EXPECT_EQ(occurrences(svg, "<polyline"), c.walls.size());
-  EXPECT_EQ(occurrences(svg, "gauge incident"), 1u);
+  EXPECT_EQ(occurrences(svg, ">incident</text>"), 1u);
   EXPECT_EQ(svg.rfind("</svg>\n"), svg.size() - 7);
 }
 
@@ -39,9 +43,9 @@ TEST(CasePreview, WorksForACaseWithoutADevice) {
                             {"end_time", 1.0},
                             {"tank", {{"length", 1.0}, {"height", 0.6}}},
                             {"fluid_regions", {{{"rectangle", {{"min", {0, 0}}, {"max", {1.0, 0.4}}}}}}}};
-  devices::PreviewCounts n;
-  const std::string svg = devices::case_preview_svg(parse_device_case(j), 800, &n);
+  GeometrySvgCounts n;
+  const std::string svg = geometry_svg(parse_device_case(j), {}, &n);
   EXPECT_EQ(n.fluid, 20u * 8u);  // 1.0 x 0.4 at dx = 0.05
   EXPECT_EQ(n.moving_wall, 0u);
-  EXPECT_NE(svg.find("box (dx = 0.05 m)"), std::string::npos);
+  EXPECT_NE(svg.find("dx = 0.05 m: 160 fluid"), std::string::npos);
 }

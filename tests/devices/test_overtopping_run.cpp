@@ -1,26 +1,35 @@
 // A short coarse overtopping run through run_case, and the same flume with
 // the paddle still as the control.
 //
-// Case: the chapter 4 flume shortened so the waves reach the ramp sooner
-// (slope from 1.5 m to 4.5 m, flume 8 m), d = 0.82 m, dx = d/15, ramp at
-// 45 degrees, crest 0.12 m wide (2 dx is 0.109 m), Rc = 0.2 H, piston
-// paddle for H = 0.1 m, T = 0.8 s, 15 s, window [9, 15] s (the wave
-// front travels the 4.5 m at c_g = 0.63 m/s in about 7.2 s).
+// Case: a CI-sized flume where the wave is resolved well enough to run up:
+// the chapter 4 wave (H = 0.1 m, T = 0.8 s) in water d = 0.4 m deep (kd =
+// 2.6, deep enough that the wave is the thesis' one in all but the depth)
+// over a flat bed, dx = 0.02 m (H / dx = 5, against under 2 at d/15 in
+// the 0.82 m flume, where nothing crossed the crest), flap hinged at
+// (0, 0) driven by the waves section (regular H, T), ramp at 45 degrees
+// from x = 1.5 m (1.5 wavelengths from the flap) to a crest at Rc = 0.2 H
+// = 1 dx above still water (crest front at 1.92 m), crest 0.06 m (3 dx)
+// wide, reservoir from 1.98 m to the end wall at 2.6 m, 7 s, window
+// [4, 7] s (the front travels the 1.5 m at c_g = 0.65 m/s in 2.3 s, the
+// flap's tanh ramp is complete by ~0.5 s, and run-up builds over a
+// period).
 //
-// Band and why: q / sqrt(g H^3) in [0.003, 1]. Table 4.1 gives 0.103 (4.3)
-// at 45 degrees. At d/15 the 0.1 m wave is under 2 particles high and loses
-// height on its way (a smaller wave overtops much less: q goes as H^1.5
-// exp(-k Rc/H)), hence a factor ~30 below; the factor 10 above leaves room
-// for splashing at a crest only 0.37 dx above still water. With the
-// paddle still, what crosses the crest is the start-up transient alone: it
-// must stay below the band's lower end (a separate test, so the two runs
-// go in parallel).
+// Band and why, written before the first run: q / sqrt(g H^3) in [0.01,
+// 0.5]. Table 4.1 gives 0.103 (4.3) at 45 degrees and Rc/H = 0.2. The
+// lower end allows a factor 10 for a wave that loses height at 5
+// particles per H and artificial viscosity 0.05 (q goes as H^1.5 exp(-b
+// Rc/H), and Rc is fixed by the case) and for a crest only 1 dx high; the
+// upper end a factor 5 for splashing over a crest 1 dx high and for the
+// reflected wave from the ramp, which the flap returns undamped, adding to
+// the incident one over the 3 s window. With the paddle still (no waves
+// section: the flap stays at rest), what crosses the crest is the
+// start-up settling alone: it must stay below the band's lower end (a
+// separate test, so the two runs go in parallel).
 //
 // Numerics: Monaghan artificial viscosity alpha = 0.05 (off in the thesis'
-// scheme). Without it the first run of this case stopped at t = 11.3 s with
-// 11 fluid particles out of the domain and nothing yet over the crest:
-// the run-up on the ramp at d/15 throws particles out. The thesis-resolution
-// case files keep the thesis' scheme.
+// scheme): the earlier d/15 case without it stopped at t = 11.3 s with 11
+// fluid particles out of the domain from the run-up on the ramp. The
+// thesis-resolution case files keep the thesis' scheme.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,21 +39,21 @@
 #include "wecopt/devices/device_figures.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/run.hpp"
-#include "wecopt/waves/dispersion.hpp"
-#include "wecopt/waves/paddle_transfer.hpp"
 
 using namespace wecopt;
 
 namespace {
+constexpr double ci_dx = 0.02;
+
 nlohmann::json run_flume(bool waves_on, const std::string& name) {
-  const double H = 0.1, T = 0.8, d = 0.82;
-  const auto wave = waves::RegularWave::from_period(H, T, d);
-  const double stroke = waves_on ? H / waves::piston_stroke_ratio(wave.kd()) : 0.0;
-  nlohmann::json device = {{"alpha", 45}, {"crest_width", 0.12}, {"slope_start_x", 1.5}, {"slope_end_x", 4.5}, {"flume_length", 8.0},
-                           {"analysis", {{"start", 9.0}}}};
-  if (waves_on)
-    device["paddle"] = {{"motion", {{"type", "translation"}, {"amplitude", {stroke / 2, 0}}, {"period", T}}}};
-  auto j = overtopping_case_json(d / 15, device, 15.0);
+  const double H = 0.1, T = 0.8, d = 0.4;
+  nlohmann::json device = {{"depth", d},           {"bed_slope", 0.0},    {"slope_start_x", 0.75},
+                           {"slope_end_x", 1.5},   {"alpha", 45},         {"crest_width", 0.06},
+                           {"flume_length", 2.6},  {"wave", {{"H", H}, {"T", T}}},
+                           {"analysis", {{"start", 4.0}}},
+                           {"paddle", {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}}}};
+  auto j = overtopping_case_json(ci_dx, device, 7.0);
+  if (waves_on) j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
   j["sample_interval"] = 0.02;
   j["numerics"] = {{"artificial_viscosity", 0.05}};
   const std::string dir = (std::filesystem::temp_directory_path() / name).string();
@@ -59,13 +68,7 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
 }
 }  // namespace
 
-// DISABLED, known wrong: run on this case (with alpha = 0.05) it measured
-// q = 0: no particle crossed the crest by 15 s (1452 s wall on a loaded
-// machine). At d/15 the wave is under 2 particles high and does not run up
-// the ramp to a crest 0.02 m above still water. The band stays as written;
-// the case needs a finer dx or a larger crest-to-dx ratio, which has not
-// been tried yet.
-TEST(OvertoppingRun, DISABLED_CoarseShortFlumeRateIsInBand) {
+TEST(OvertoppingRun, CoarseShortFlumeRateIsInBand) {
   const auto waves = run_flume(true, "wecopt_overtopping_run_test");
   ASSERT_EQ(waves["status"], "succeeded");
   const auto& f = waves["figures"]["overtopping"];
@@ -76,8 +79,8 @@ TEST(OvertoppingRun, DISABLED_CoarseShortFlumeRateIsInBand) {
               waves["wall_seconds"].get<double>());
   EXPECT_EQ(f["predicted_by"], "Table 4.1, Eq. 4.3");
   EXPECT_NEAR(f["predicted_dimensionless_rate"].get<double>(), 0.10316373, 1e-8);
-  EXPECT_GE(f["dimensionless_rate"].get<double>(), 0.003);
-  EXPECT_LE(f["dimensionless_rate"].get<double>(), 1.0);
+  EXPECT_GE(f["dimensionless_rate"].get<double>(), 0.01);
+  EXPECT_LE(f["dimensionless_rate"].get<double>(), 0.5);
 
   // The reservoir starts empty and what falls in stays there.
   const auto series = read_all_series(waves["dir"].get<std::string>() + "/results.h5");
@@ -85,7 +88,7 @@ TEST(OvertoppingRun, DISABLED_CoarseShortFlumeRateIsInBand) {
   EXPECT_EQ(volume.front(), 0.0);
   double peak = 0;
   for (double v : volume) {
-    EXPECT_GE(v, peak - 2 * std::pow(0.82 / 15, 2));  // at most two particles splash back
+    EXPECT_GE(v, peak - 2 * ci_dx * ci_dx);  // at most two particles splash back
     peak = std::max(peak, v);
   }
   const auto again = devices::device_figures(waves["dir"].get<std::string>());
@@ -93,12 +96,12 @@ TEST(OvertoppingRun, DISABLED_CoarseShortFlumeRateIsInBand) {
 }
 
 TEST(OvertoppingRun, StillPaddleControl) {
-  // With the paddle still, the crest 0.37 dx above still water passes only
-  // the start-up transient: q / sqrt(g H^3) below 0.003, the lower end of
-  // the wave run's band, so the band cannot be met without waves.
+  // With the paddle still, the crest 1 dx above still water passes only the
+  // start-up settling: q / sqrt(g H^3) below 0.01, the lower end of the
+  // wave run's band, so the band cannot be met without waves.
   const auto still = run_flume(false, "wecopt_overtopping_still_test");
   ASSERT_EQ(still["status"], "succeeded");
   const double q_star = still["figures"]["overtopping"]["dimensionless_rate"].get<double>();
   std::printf("still paddle: q/sqrt(gH^3) = %.4g\n", q_star);
-  EXPECT_LT(q_star, 0.003);
+  EXPECT_LT(q_star, 0.01);
 }

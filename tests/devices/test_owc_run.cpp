@@ -3,10 +3,13 @@
 //
 // Case: the chapter 5 chamber (w = 3.3 m, y = 3.0 m) in a tank shortened
 // to a front wall at 50 m (beach toe 42.5 m, end 60 m), d = 10 m, dx = d/10,
-// front wall 2 m thick (2 dx), piston paddle ("translation" motion, the
-// Biesel stroke for H = 2.5 m, T = 8 s), 40 s, analysis window [12, 40] s
-// (the wave front, at c_g = 7.2 m/s, reaches the chamber by about 7 s and
-// the paddle's tanh ramp is complete by about 3 s).
+// front wall 2 m thick (2 dx), flap hinged at (0, 0) driven by the waves
+// section for H = 2.5 m, T = 8 s (2.5 particles per H: the section's
+// minimum is lowered to 2 for this coarse case), 40 s, analysis window
+// [12, 40] s (the wave front, at c_g = 7.2 m/s, reaches the chamber by
+// about 7 s and the paddle's tanh ramp is complete by about 3 s). The
+// bands were stated for the same tank with a piston (Biesel stroke) and
+// kept when the thesis' flap replaced it: their reasons hold for either.
 //
 // Bands and why:
 //  - chamber eta rms in [0.1, 2.5] m: the incident amplitude is 1.25 m (rms
@@ -33,8 +36,6 @@
 #include "wecopt/devices/device_figures.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/run.hpp"
-#include "wecopt/waves/dispersion.hpp"
-#include "wecopt/waves/paddle_transfer.hpp"
 
 using namespace wecopt;
 
@@ -54,14 +55,13 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
-  const double H = 2.5, T = 8, d = 10;
-  const auto wave = waves::RegularWave::from_period(H, T, d);
-  const double stroke = H / waves::piston_stroke_ratio(wave.kd());
+  const double H = 2.5, T = 8;
   auto j = owc_case_json(1.0,
                          {{"front_wall_x", 50}, {"toe_x", 42.5}, {"tank_length", 60}, {"wall_thickness", 2.0},
                           {"analysis", {{"start", 12.0}}},
-                          {"paddle", {{"motion", {{"type", "translation"}, {"amplitude", {stroke / 2, 0}}, {"period", T}}}}}},
+                          {"paddle", {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}}}},
                          40.0);
+  j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 2}};
   j["sample_interval"] = 0.05;
   const Case c = parse_device_case(j);
   const std::string dir = (std::filesystem::temp_directory_path() / "wecopt_owc_run_test").string();
@@ -96,6 +96,12 @@ TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
               1e-9 * f["EEI"].get<double>());
   EXPECT_GE(vort["time_mean_abs_omega_star"].get<double>(), 0.01);
   EXPECT_LE(vort["time_mean_abs_omega_star"].get<double>(), 100.0);
+  // Never fewer than one particle in the region: the sum is at least the mean.
+  EXPECT_GE(vort["time_mean_sum_abs_omega_star"].get<double>(), vort["time_mean_abs_omega_star"].get<double>());
+  EXPECT_NEAR(vort["time_mean_area_integral_abs_omega_star_m2"].get<double>(),
+              vort["time_mean_sum_abs_omega_star"].get<double>() * 1.0 * 1.0, 1e-12);
+  std::printf("sum |omega*| %.4g over %.1f particles\n", vort["time_mean_sum_abs_omega_star"].get<double>(),
+              vort["time_mean_particles"].get<double>());
 
   // The series are in results.h5; v has the sign of d(eta)/dt.
   const auto series = read_all_series(dir + "/results.h5");
@@ -107,6 +113,11 @@ TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
     rate.push_back((eta[i + 1] - eta[i - 1]) / (t[i + 1] - t[i - 1]));
     vmid.push_back(v[i]);
   }
+  const auto& region = series.at("owc_vorticity");
+  for (std::size_t i = 0; i < region.at("time").size(); ++i)
+    EXPECT_NEAR(region.at("sum_abs_omega_star")[i],
+                region.at("mean_abs_omega_star")[i] * region.at("particles")[i],
+                1e-9 * region.at("sum_abs_omega_star")[i]);
   const double r = correlation(rate, vmid);
   std::printf("correlation of v with d(eta)/dt: %.3f\n", r);
   EXPECT_GT(r, 0.5);

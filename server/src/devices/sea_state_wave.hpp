@@ -1,6 +1,7 @@
 #pragma once
 // The regular wave of a study's sea state, as the devices' "wave" section
-// reads it. The OWC and overtopping tanks generate regular waves only.
+// reads it, and the flap and "waves" section that make it. The OWC and
+// overtopping tanks generate regular waves only.
 #include <cstdio>
 #include <string>
 
@@ -24,8 +25,14 @@ inline nlohmann::json regular_wave(const nlohmann::json& sea_state, const char* 
 struct DeviceCaseParts {
   nlohmann::json top = nlohmann::json::object();
   nlohmann::json device = nlohmann::json::object();
+  nlohmann::json waves = nlohmann::json::object();
   double depth = 0;
 };
+
+// The thesis ran chapter 5's OWC validation at d/20 (5 particles in
+// H = 2.5 m) and chapter 4's flume at d/60 (7.3 in H = 0.1 m), below the
+// waves section's default of 8 particles per wave height.
+constexpr double device_min_particles_per_height = 4;
 
 inline DeviceCaseParts split_fixed(const nlohmann::json& fixed, const nlohmann::json& variables,
                                    double default_depth) {
@@ -34,6 +41,8 @@ inline DeviceCaseParts split_fixed(const nlohmann::json& fixed, const nlohmann::
     if (key == "end_time" || key == "output_interval" || key == "sample_interval" ||
         key == "write_snapshots")
       p.top[key] = value;
+    else if (key == "min_particles_per_height")
+      p.waves[key] = value;
     else
       p.device[key] = value;
   }
@@ -51,6 +60,12 @@ inline nlohmann::json regular_wave_device_case(const char* kind, const nlohmann:
   DeviceCaseParts p = split_fixed(fixed, variables, default_depth);
   p.device["kind"] = kind;
   p.device["wave"] = regular_wave(sea_state, kind);
+  // The thesis' tanks: a flap hinged on the bed at x = 0, where the device
+  // builds its paddle wall, driven by the waves section.
+  if (!p.device.contains("paddle")) p.device["paddle"] = {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}};
+  p.waves["regular"] = {{"height", p.device["wave"]["H"]}, {"period", p.device["wave"]["T"]}};
+  if (!p.waves.contains("min_particles_per_height"))
+    p.waves["min_particles_per_height"] = device_min_particles_per_height;
   const double dx = dx_fraction * p.depth;
   std::string name = kind;
   for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
@@ -60,6 +75,7 @@ inline nlohmann::json regular_wave_device_case(const char* kind, const nlohmann:
   nlohmann::json c = {{"name", name + tail}, {"dx", dx}, {"end_time", end_time}, {"write_snapshots", false}};
   c.update(p.top);
   c["device"] = p.device;
+  c["waves"] = p.waves;
   return c;
 }
 

@@ -66,9 +66,21 @@ nlohmann::json owc_chamber_figures(const nlohmann::json& in, const SeriesMap& s,
 nlohmann::json owc_vorticity_figures(const nlohmann::json& in, const SeriesMap& s, AnalysisWindow window) {
   const auto& t = series_of(s, "time");
   const auto& omega = series_of(s, "mean_abs_omega_star");
-  return {{"inputs", in},
-          {"window", window_to_json(window)},
-          {"time_mean_abs_omega_star", value(mean_in_window(t, omega, window))}};
+  nlohmann::json out = {{"inputs", in},
+                        {"window", window_to_json(window)},
+                        {"time_mean_abs_omega_star", value(mean_in_window(t, omega, window))},
+                        {"time_mean_particles", value(mean_in_window(t, series_of(s, "particles"), window))}};
+  // The thesis' "absolute amount of dimensionless vorticity" read as a sum
+  // over the region rather than a mean: per particle (which grows with the
+  // resolution) and as the area integral sum |omega*| dx^2 (which does
+  // not). Runs recorded before this series existed have neither.
+  if (auto it = s.find("sum_abs_omega_star"); it != s.end()) {
+    const double sum = mean_in_window(t, it->second, window);
+    out["time_mean_sum_abs_omega_star"] = value(sum);
+    if (in.contains("particle_area"))
+      out["time_mean_area_integral_abs_omega_star_m2"] = value(sum * in["particle_area"].get<double>());
+  }
+  return out;
 }
 
 nlohmann::json overtopping_figures(const nlohmann::json& in, const SeriesMap& s, AnalysisWindow window) {

@@ -66,6 +66,7 @@ void read_owc_device(FieldReader& r, Case& c) {
   region.z_max = g.still_water_z() + wave.H;
   region.wavelength = incident.wavelength();
   region.g = gravity;
+  region.particle_area = c.dx * c.dx;
   region.window = window;
   c.monitors.push_back([chamber](const Case&) { return make_owc_chamber_monitor(chamber); });
   c.monitors.push_back([region](const Case&) { return make_vorticity_region_monitor(region); });

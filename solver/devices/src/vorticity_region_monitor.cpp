@@ -12,7 +12,7 @@ namespace {
 class VorticityRegionMonitor final : public SeriesMonitor {
  public:
   explicit VorticityRegionMonitor(VorticityRegionWatch w) : w_(w), scale_(std::sqrt(w.wavelength / w.g)) {
-    series_ = {{"time", "s", {}}, {"mean_abs_omega_star", "", {}}, {"particles", "", {}}};
+    series_ = {{"time", "s", {}}, {"mean_abs_omega_star", "", {}}, {"particles", "", {}}, {"sum_abs_omega_star", "", {}}};
   }
   std::string name() const override { return owc_vorticity_monitor_name; }
 
@@ -29,6 +29,7 @@ class VorticityRegionMonitor final : public SeriesMonitor {
     series_[0].values.push_back(sim.time());
     series_[1].values.push_back(count ? sum / count : std::numeric_limits<double>::quiet_NaN());
     series_[2].values.push_back(static_cast<double>(count));
+    series_[3].values.push_back(sum);
   }
 
   nlohmann::json figures() const override {
@@ -38,6 +39,7 @@ class VorticityRegionMonitor final : public SeriesMonitor {
                          {"region_z_max", w_.z_max},
                          {"wavelength", w_.wavelength},
                          {"g", w_.g},
+                         {"particle_area", w_.particle_area},
                          {"window_start", w_.window.start}};
     if (std::isfinite(w_.window.end)) in["window_end"] = w_.window.end;
     return owc_vorticity_figures(in, s, w_.window);

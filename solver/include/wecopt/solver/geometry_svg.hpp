@@ -1,7 +1,10 @@
 #pragma once
 // A picture of a case before it runs: its walls, the particles the solver
-// would start from, and its gauges, as an SVG document. Used by the
-// service's preview endpoint and by the CLI, so both draw the same thing.
+// starts from (built by Simulation's constructor, so they are exactly a
+// run's: fluid blue, fixed walls grey, moving walls orange, bodies purple),
+// and its gauges, as an SVG document. Works for any case, with a device or
+// without. Used by the service's preview endpoint and by `wecopt preview`,
+// so both draw the same thing.
 #include <cstddef>
 #include <string>
 
@@ -16,6 +19,12 @@ struct GeometrySvgOptions {
   std::size_t max_particles = 40000;
 };
 
-std::string geometry_svg(const Case& c, const GeometrySvgOptions& options = {});
+// What was drawn; all zero when the particles were drawn as outlines.
+struct GeometrySvgCounts {
+  std::size_t fluid = 0, fixed_wall = 0, moving_wall = 0, body = 0;
+  bool particles_drawn = false;
+};
+
+std::string geometry_svg(const Case& c, const GeometrySvgOptions& options = {}, GeometrySvgCounts* counts = nullptr);
 
 }  // namespace wecopt

@@ -31,6 +31,7 @@ std::shared_ptr<Monitor> make_owc_chamber_monitor(const OwcChamberWatch& watch);
 struct VorticityRegionWatch {
   double x_min = 0, x_max = 0, z_max = 0;
   double wavelength = 0, g = 9.81;
+  double particle_area = 0;  // dx^2, for the area integral of |omega*|
   AnalysisWindow window;
 };
 std::shared_ptr<Monitor> make_vorticity_region_monitor(const VorticityRegionWatch& watch);

@@ -1,0 +1,75 @@
+#include "device_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "wecopt/devices/device_figures.hpp"
+
+namespace wecopt::cli {
+
+namespace {
+
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+}
+
+void print_window(const nlohmann::json& figures) {
+  const auto& w = figures["window"];
+  std::printf("  window [%.3f, %s] s, %.3f s analysed\n", w["start"].get<double>(),
+              w["end"].is_number() ? std::to_string(w["end"].get<double>()).c_str() : "end",
+              number_or_nan(figures, "analysed_seconds"));
+}
+
+}  // namespace
+
+nlohmann::json device_report(const std::string& dir, const nlohmann::json& summary_figures,
+                             std::optional<double> start, std::optional<double> until) {
+  std::optional<devices::AnalysisWindow> window;
+  if (start || until) {
+    // The other end stays as the case set it (every device monitor of a
+    // case has the same window).
+    devices::AnalysisWindow asked;
+    for (const auto& [name, f] : summary_figures.items())
+      if (f.is_object() && f.contains("inputs") && f["inputs"].is_object() && f["inputs"].contains("window_start"))
+        asked = devices::window_from_inputs(f["inputs"]);
+    window = devices::AnalysisWindow{start.value_or(asked.start), until.value_or(asked.end)};
+  }
+  return devices::device_figures(dir, window);
+}
+
+void print_device_report(const nlohmann::json& d) {
+  if (d.contains(devices::owc_chamber_monitor_name)) {
+    const auto& c = d[devices::owc_chamber_monitor_name];
+    std::printf("OWC chamber (chapter 5):\n");
+    print_window(c);
+    std::printf("  EEI (5.7)                     %10.4f %%\n", number_or_nan(c, "EEI"));
+    std::printf("  mean pneumatic power (5.2)    %10.4g W/m\n", number_or_nan(c, "mean_pneumatic_power_w_per_m"));
+    std::printf("  incident power P_i (5.6)      %10.4g W/m\n", number_or_nan(c, "incident_power_w_per_m"));
+    std::printf("  rms eta, v, p_air             %10.4g m, %.4g m/s, %.4g Pa\n", number_or_nan(c, "eta_rms_m"),
+                number_or_nan(c, "v_rms_m_per_s"), number_or_nan(c, "p_air_rms_pa"));
+  }
+  if (d.contains(devices::owc_vorticity_monitor_name)) {
+    const auto& v = d[devices::owc_vorticity_monitor_name];
+    std::printf("OWC vorticity region (omega* = omega sqrt(lambda/g)):\n");
+    print_window(v);
+    std::printf("  time mean of the mean |omega*| %9.4f (over %.0f particles on average)\n",
+                number_or_nan(v, "time_mean_abs_omega_star"), number_or_nan(v, "time_mean_particles"));
+    if (v.contains("time_mean_sum_abs_omega_star"))
+      std::printf("  time mean of sum |omega*|      %9.4g; area integral %.4g m^2\n",
+                  number_or_nan(v, "time_mean_sum_abs_omega_star"),
+                  number_or_nan(v, "time_mean_area_integral_abs_omega_star_m2"));
+  }
+  if (d.contains(devices::overtopping_monitor_name)) {
+    const auto& o = d[devices::overtopping_monitor_name];
+    std::printf("Overtopping (chapter 4), cot alpha = %.4g, Rc/H = %.4g:\n", number_or_nan(o, "cot_alpha"),
+                number_or_nan(o, "relative_freeboard"));
+    print_window(o);
+    std::printf("  q                             %10.4g m^2/s (reservoir at the end %.4g m^2)\n",
+                number_or_nan(o, "mean_rate_m2_per_s"), number_or_nan(o, "final_volume_m2"));
+    std::printf("  q / sqrt(g H^3)               %10.4g; %s: %.4g (ratio %.3g)\n", number_or_nan(o, "dimensionless_rate"),
+                o.value("predicted_by", std::string("no prediction")).c_str(),
+                number_or_nan(o, "predicted_dimensionless_rate"), number_or_nan(o, "ratio_to_prediction"));
+  }
+}
+
+}  // namespace wecopt::cli

@@ -1,0 +1,20 @@
+#pragma once
+// The device part of `wecopt analyze`: the OWC's and the overtopping
+// ramp's figures of merit recomputed from a results directory by
+// devices::device_figures, and their printed table.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace wecopt::cli {
+
+// {"owc_chamber": ..., "owc_vorticity": ...} or {"overtopping": ...}; empty
+// when the run had no device. `start` and `until`, when given, replace
+// the window the case asked for (each end on its own).
+nlohmann::json device_report(const std::string& dir, const nlohmann::json& summary_figures,
+                             std::optional<double> start, std::optional<double> until);
+
+void print_device_report(const nlohmann::json& devices);
+
+}  // namespace wecopt::cli
