@@ -68,7 +68,7 @@ int preview_main(int argc, char** argv) {
     GeometrySvgCounts n;
     const std::string svg = geometry_svg(c, options, &n);
     std::ofstream f(out);
-    f << svg;
+    f << svg << "\n";
     if (!f) {
       std::fprintf(stderr, "wecopt preview: cannot write %s\n", out.c_str());
       return 1;

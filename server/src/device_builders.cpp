@@ -7,6 +7,7 @@
 #include "wecopt/devices/register_devices.hpp"
 #endif
 #include "wecopt/server/device_builder.hpp"
+#include "wecopt/solver/wave_tank.hpp"
 
 namespace wecopt::server {
 namespace {
@@ -22,6 +23,7 @@ Registry& registry() {
     std::vector<DeviceBuilder> builtin = {still_tank_device()};
 #ifdef WECOPT_HAVE_DEVICES
     devices::register_devices();  // the "device" case section these cases use
+    register_wave_tank();         // and the flap and "waves" section that drive them
     builtin.push_back(owc_device());
     builtin.push_back(overtopping_device());
 #endif

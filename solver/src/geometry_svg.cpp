@@ -151,7 +151,7 @@ std::string geometry_svg(const Case& c, const GeometrySvgOptions& options, Geome
     if (n.body) append(out, ", %zu body particles (purple)", n.body);
   } else
     append(out, "dx = %g m: about %.0f particles, drawn as outlines", c.dx, estimate);
-  out += "</text></svg>\n";
+  out += "</text></svg>";
   if (counts) *counts = n;
   return out;
 }

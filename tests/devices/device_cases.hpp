@@ -6,6 +6,7 @@
 #include "wecopt/devices/register_devices.hpp"
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/error.hpp"
+#include "wecopt/solver/wave_tank.hpp"
 
 inline nlohmann::json owc_case_json(double dx, const nlohmann::json& device = nlohmann::json::object(),
                                     double end_time = 1.0) {
@@ -21,7 +22,9 @@ inline nlohmann::json overtopping_case_json(double dx, const nlohmann::json& dev
   return {{"name", "overtopping_test"}, {"dx", dx}, {"end_time", end_time}, {"write_snapshots", false}, {"device", d}};
 }
 
+// The flap and the "waves" section drive the devices' paddles.
 inline wecopt::Case parse_device_case(const nlohmann::json& j) {
+  wecopt::register_wave_tank();
   wecopt::devices::register_devices();
   return wecopt::parse_case(j);
 }

@@ -34,7 +34,7 @@ TEST(CasePreview, DrawsEveryInitialParticleAndWallOfADevice) {
   EXPECT_EQ(occurrences(svg, "<circle"), p.size());
   EXPECT_EQ(occurrences(svg, "<polyline"), c.walls.size());
   EXPECT_EQ(occurrences(svg, ">incident</text>"), 1u);
-  EXPECT_EQ(svg.rfind("</svg>\n"), svg.size() - 7);
+  EXPECT_EQ(svg.rfind("</svg>"), svg.size() - 6);
 }
 
 TEST(CasePreview, WorksForACaseWithoutADevice) {
