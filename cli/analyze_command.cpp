@@ -43,8 +43,9 @@ void print_table(const nlohmann::json& a) {
     std::printf("target: JONSWAP fp = %.4f Hz, Hm0 = %.4g m (%d components, seed %llu)\n\n",
                 a["wave"]["peak_frequency_hz"].get<double>(), a["wave"]["hm0"].get<double>(), a["wave"]["components"].get<int>(),
                 a["wave"]["seed"].get<unsigned long long>());
-  std::printf("%-18s %8s %10s %8s %9s %9s %9s %10s %9s\n", "gauge", "x (m)", "f_dom (Hz)", "df (%)", "H_mean (m)",
-              "Hm0 (m)", "fp (Hz)", "E (J/m^2)", "RMSE (m)");
+  if (!a["gauges"].empty())
+    std::printf("%-18s %8s %10s %8s %9s %9s %9s %10s %9s\n", "gauge", "x (m)", "f_dom (Hz)", "df (%)", "H_mean (m)",
+                "Hm0 (m)", "fp (Hz)", "E (J/m^2)", "RMSE (m)");
   for (const auto& [name, g] : a["gauges"].items()) {
     if (g.contains("note")) {
       std::printf("%-18s %8.3f  %s\n", name.c_str(), g["x"].get<double>(), g["note"].get<std::string>().c_str());

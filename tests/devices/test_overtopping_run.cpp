@@ -7,29 +7,34 @@
 // over a flat bed, dx = 0.02 m (H / dx = 5, against under 2 at d/15 in
 // the 0.82 m flume, where nothing crossed the crest), flap hinged at
 // (0, 0) driven by the waves section (regular H, T), ramp at 45 degrees
-// from x = 1.5 m (1.5 wavelengths from the flap) to a crest at Rc = 0.2 H
-// = 1 dx above still water (crest front at 1.92 m), crest 0.06 m (3 dx)
-// wide, reservoir from 1.98 m to the end wall at 2.6 m, 7 s, window
-// [4, 7] s (the front travels the 1.5 m at c_g = 0.65 m/s in 2.3 s, the
+// from x = 1.0 m (one wavelength from the flap) to a crest at Rc = 0.2 H
+// = 1 dx above still water (crest front at 1.42 m), crest 0.06 m (3 dx)
+// wide, reservoir from 1.48 m to the end wall at 2.1 m, 5 s, window
+// [3, 5] s (the front travels the 1.0 m at c_g = 0.65 m/s in 1.5 s, the
 // flap's tanh ramp is complete by ~0.5 s, and run-up builds over a
-// period).
+// period). The thesis' scheme (no artificial viscosity). 2,030 particles,
+// 8,300 steps.
 //
 // Band and why, written before the first run: q / sqrt(g H^3) in [0.01,
 // 0.5]. Table 4.1 gives 0.103 (4.3) at 45 degrees and Rc/H = 0.2. The
 // lower end allows a factor 10 for a wave that loses height at 5
-// particles per H and artificial viscosity 0.05 (q goes as H^1.5 exp(-b
-// Rc/H), and Rc is fixed by the case) and for a crest only 1 dx high; the
-// upper end a factor 5 for splashing over a crest 1 dx high and for the
-// reflected wave from the ramp, which the flap returns undamped, adding to
-// the incident one over the 3 s window. With the paddle still (no waves
-// section: the flap stays at rest), what crosses the crest is the
-// start-up settling alone: it must stay below the band's lower end (a
-// separate test, so the two runs go in parallel).
+// particles per H (q goes as H^1.5 exp(-b Rc/H), and Rc is fixed by the
+// case) and for a crest only 1 dx high; the upper end a factor 5 for
+// splashing over a crest 1 dx high and for the reflected wave from the
+// ramp, which the flap returns undamped, adding to the incident one. With
+// the paddle still (no waves section: the flap stays at rest), what
+// crosses the crest is the start-up settling alone: it must stay below the
+// band's lower end (a separate test, so the two runs go in parallel).
 //
-// Numerics: Monaghan artificial viscosity alpha = 0.05 (off in the thesis'
-// scheme): the earlier d/15 case without it stopped at t = 11.3 s with 11
-// fluid particles out of the domain from the run-up on the ramp. The
-// thesis-resolution case files keep the thesis' scheme.
+// History: the first run of this band was on the same flume with the ramp
+// 1.5 m from the flap, 7 s, window [4, 7] s and Monaghan artificial
+// viscosity alpha = 0.05 (kept from the d/15 case, where the thesis'
+// scheme had lost 11 particles out of the domain). It measured q = 0: the
+// wave decayed from 0.074 m at x = 0.5 m to 0.048 m at 1.4 m (gauges) and
+// the run-up reached z = 0.416 m, under the crest's wall particles. With
+// the thesis' scheme and the ramp at 1.0 m the wave at the ramp is 0.10 m
+// (partly standing) and it overtops, with no particle lost. The band was
+// not changed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -47,15 +52,14 @@ constexpr double ci_dx = 0.02;
 
 nlohmann::json run_flume(bool waves_on, const std::string& name) {
   const double H = 0.1, T = 0.8, d = 0.4;
-  nlohmann::json device = {{"depth", d},           {"bed_slope", 0.0},    {"slope_start_x", 0.75},
-                           {"slope_end_x", 1.5},   {"alpha", 45},         {"crest_width", 0.06},
-                           {"flume_length", 2.6},  {"wave", {{"H", H}, {"T", T}}},
-                           {"analysis", {{"start", 4.0}}},
+  nlohmann::json device = {{"depth", d},           {"bed_slope", 0.0},    {"slope_start_x", 0.5},
+                           {"slope_end_x", 1.0},   {"alpha", 45},         {"crest_width", 0.06},
+                           {"flume_length", 2.1},  {"wave", {{"H", H}, {"T", T}}},
+                           {"analysis", {{"start", 3.0}}},
                            {"paddle", {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}}}};
-  auto j = overtopping_case_json(ci_dx, device, 7.0);
+  auto j = overtopping_case_json(ci_dx, device, 5.0);
   if (waves_on) j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
   j["sample_interval"] = 0.02;
-  j["numerics"] = {{"artificial_viscosity", 0.05}};
   const std::string dir = (std::filesystem::temp_directory_path() / name).string();
   std::filesystem::remove_all(dir);
   RunOptions o;
@@ -71,6 +75,7 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
 TEST(OvertoppingRun, CoarseShortFlumeRateIsInBand) {
   const auto waves = run_flume(true, "wecopt_overtopping_run_test");
   ASSERT_EQ(waves["status"], "succeeded");
+  EXPECT_EQ(waves["particles"]["lost"], 0);
   const auto& f = waves["figures"]["overtopping"];
   std::printf("q = %.4g m^2/s, q/sqrt(gH^3) = %.4g, Table 4.1 (%s) %.4g, ratio %.3g, reservoir %.4g m^2, wall %.1f s\n",
               f["mean_rate_m2_per_s"].get<double>(), f["dimensionless_rate"].get<double>(),

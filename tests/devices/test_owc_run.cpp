@@ -82,7 +82,11 @@ TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
               f["incident_power_w_per_m"].get<double>(), f["eta_rms_m"].get<double>(), f["v_rms_m_per_s"].get<double>(),
               f["p_air_rms_pa"].get<double>(), vort["time_mean_abs_omega_star"].get<double>(),
               summary["wall_seconds"].get<double>());
-  EXPECT_NEAR(f["analysed_seconds"].get<double>(), 28.0, 0.06);
+  // The window is 28 s; samples where no fluid is above the lip (the
+  // chamber surface down at the draft, eta = -y: with the flap this
+  // happened for 0.5 s, t = 16.55-17.0 s) have no v and are left out.
+  EXPECT_GE(f["analysed_seconds"].get<double>(), 27.0);
+  EXPECT_LE(f["analysed_seconds"].get<double>(), 28.06);
   EXPECT_GE(f["eta_rms_m"].get<double>(), 0.1);
   EXPECT_LE(f["eta_rms_m"].get<double>(), 2.5);
   EXPECT_GE(f["v_rms_m_per_s"].get<double>(), 0.05);
@@ -129,6 +133,7 @@ TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
   EXPECT_NEAR(again["owc_vorticity"]["time_mean_abs_omega_star"].get<double>(),
               vort["time_mean_abs_omega_star"].get<double>(), 1e-12);
   const auto whole = devices::device_figures(dir, devices::AnalysisWindow{0.0, 40.0});
-  EXPECT_NEAR(whole["owc_chamber"]["analysed_seconds"].get<double>(), 40.0, 0.06);
+  EXPECT_NEAR(whole["owc_chamber"]["analysed_seconds"].get<double>(),
+              f["analysed_seconds"].get<double>() + 12.0, 0.06);
   EXPECT_NE(whole["owc_chamber"]["EEI"].get<double>(), f["EEI"].get<double>());
 }
