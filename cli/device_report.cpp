@@ -15,9 +15,11 @@ double number_or_nan(const nlohmann::json& j, const char* key) {
 
 void print_window(const nlohmann::json& figures) {
   const auto& w = figures["window"];
-  std::printf("  window [%.3f, %s] s, %.3f s analysed\n", w["start"].get<double>(),
-              w["end"].is_number() ? std::to_string(w["end"].get<double>()).c_str() : "end",
-              number_or_nan(figures, "analysed_seconds"));
+  std::printf("  window [%.3f, ", w["start"].get<double>());
+  if (w["end"].is_number()) std::printf("%.3f] s", w["end"].get<double>());
+  else std::printf("end] s");
+  if (figures.contains("analysed_seconds")) std::printf(", %.3f s analysed", number_or_nan(figures, "analysed_seconds"));
+  std::printf("\n");
 }
 
 }  // namespace

@@ -20,7 +20,8 @@ TEST(ShippedCases, EveryWaveTankCaseParses) {
     if (entry.path().extension() != ".json") continue;
     std::ifstream in(entry.path());
     const auto j = nlohmann::json::parse(in);
-    if (!j.contains("waves")) continue;
+    // Device cases (a "device" section) need the devices module; tests/devices parses them.
+    if (!j.contains("waves") || j.contains("device")) continue;
     ++tanks;
     try {
       const Case c = parse_case(j);
