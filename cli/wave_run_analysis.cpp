@@ -180,7 +180,8 @@ json analyze_wave_run(const RunSeries& series, const json& figures, const WaveAn
   std::vector<std::pair<double, wv::UniformRecord>> records;  // elevation gauges by x
   double last_phase = std::nan("");
   for (const auto& [name, s] : series) {
-    if (!s.count("eta") || !figures.contains(name)) continue;
+    // A gauge has an x; a device's chamber elevation (owc_chamber) is not a gauge.
+    if (!s.count("eta") || !figures.contains(name) || !figures[name].contains("x")) continue;
     const double x = figures[name].at("x");
     const auto w = cut(s.at("time"), s.at("eta"), from, to);
     if (w.t.size() < 16 || !finite(w.y)) {
