@@ -1,4 +1,5 @@
 // wecopt run STUDY.json [--db FILE] [--data DIR] [--workers N] [--threads-per-case T]
+//                        [--executor local|slurm] [--slurm-* ...]
 //
 // Runs a study on this machine with the same store, worker pool and study
 // engine as `wecopt serve`. The study is stored under a key made from the
@@ -23,6 +24,7 @@
 #include "wecopt/server/options.hpp"
 #include "wecopt/server/study_engine.hpp"
 #include "wecopt/server/study_request.hpp"
+#include "wecopt/server/executor.hpp"
 #include "wecopt/server/worker_pool.hpp"
 #include "wecopt/solver/run.hpp"
 
@@ -40,7 +42,11 @@ const char* run_usage =
     "  --db FILE             the study store (default wecopt.db), the same as `wecopt serve`'s\n"
     "  --data DIR            where cases write their results (default wecopt-data)\n"
     "  --workers N           cases run at once (default: cores / threads per case)\n"
-    "  --threads-per-case T  OpenMP threads of each case (default: cores / workers, at most 4)\n\n"
+    "  --threads-per-case T  OpenMP threads of each case (default: cores / workers, at most 4)\n"
+    "  --checkpoint-interval S  wall seconds between checkpoints (default 300)\n";
+
+const char* run_usage_end =
+    "\n"
     "Ctrl-C stops; running cases checkpoint. Running the same file again continues:\n"
     "finished cases come from the store and are not run again.\n"
     "Exit status: 0 done, 1 a case failed, 2 bad study or usage, 130 stopped.\n";
@@ -59,13 +65,20 @@ std::int64_t store_study(db::Store& store, server::StudyEngine& engine, const nl
 int run_main(int argc, char** argv) {
   StudyOptions o;
   try {
-    o = parse_study_options(argc, argv, {"--db", "--data", "--workers", "--threads-per-case"});
+    o = parse_study_options(argc, argv,
+                            {"--db", "--data", "--workers", "--threads-per-case", "--executor",
+                             "--checkpoint-interval"});
   } catch (const CommandError& e) {
     std::fprintf(stderr, "wecopt run: %s\n", e.what());
     return 2;
   }
-  if (o.help) return std::fputs(run_usage, stdout), 0;
-  if (o.positional.size() != 1) return std::fputs(run_usage, stderr), 2;
+  auto usage = [](FILE* to) {
+    std::fputs(run_usage, to);
+    std::fputs(server::executor_usage(), to);
+    std::fputs(run_usage_end, to);
+  };
+  if (o.help) return usage(stdout), 0;
+  if (o.positional.size() != 1) return usage(stderr), 2;
 
   server::ServiceOptions sizing;
   sizing.workers = o.workers;
@@ -74,12 +87,15 @@ int run_main(int argc, char** argv) {
   try {
     const nlohmann::json body = read_json_file(o.positional[0]);
     db::Store store(o.source.db_path, solver_version());
-    store.recover_interrupted(3);
+    const bool on_cluster = o.executor.kind == "slurm";
+    store.recover_interrupted(3, on_cluster);
     server::PoolOptions p;
     p.workers = sizing.workers;
     p.threads_per_case = sizing.threads_per_case;
     p.data_dir = std::filesystem::absolute(o.data_dir);
-    server::WorkerPool pool(store, p);
+    p.checkpoint_interval = o.checkpoint_interval;
+    const auto executor = server::make_executor(store, o.executor, p);
+    server::Executor& pool = *executor;
     server::StudyEngine engine(store, pool, p.data_dir);
 
     bool driven = false;
@@ -96,8 +112,14 @@ int run_main(int argc, char** argv) {
     }
     std::size_t planned = 0;
     if (driven) planned = server::planned_evaluations(server::validate_study(body, 1 << 30));
-    std::fprintf(stderr, "wecopt run: study %lld in %s, %d workers x %d threads\n",
-                 static_cast<long long>(id), o.source.db_path.c_str(), p.workers, p.threads_per_case);
+    if (on_cluster)
+      std::fprintf(stderr, "wecopt run: study %lld in %s, Slurm jobs of %d CPUs, up to %d at once\n",
+                   static_cast<long long>(id), o.source.db_path.c_str(), pool.threads_per_case(),
+                   pool.capacity());
+    else
+      std::fprintf(stderr, "wecopt run: study %lld in %s, %d workers x %d threads\n",
+                   static_cast<long long>(id), o.source.db_path.c_str(), p.workers,
+                   p.threads_per_case);
 
     std::signal(SIGINT, on_stop_signal);
     std::signal(SIGTERM, on_stop_signal);
@@ -117,7 +139,9 @@ int run_main(int argc, char** argv) {
     engine.stop();
     pool.shutdown();
     if (stop_requested) {
-      std::fprintf(stderr, "wecopt run: stopped; run the same command again to continue\n");
+      std::fprintf(stderr, on_cluster ? "wecopt run: stopped watching; submitted Slurm jobs run on, "
+                                        "and running the same command again follows them\n"
+                                      : "wecopt run: stopped; run the same command again to continue\n");
       return 130;
     }
     const auto s = store.study(id);

@@ -1,8 +1,11 @@
 // wecopt sim CASE.json --out DIR [--threads N]
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "commands.hpp"
@@ -19,6 +22,27 @@ namespace {
 std::atomic<bool> interrupted{false};
 void on_signal(int) { interrupted = true; }
 
+// The run's progress as one small JSON file, replaced whole (write, then
+// rename) so that a reader on another machine never sees half of it: how
+// a cluster executor follows a job it cannot call back.
+void write_progress_file(const std::string& path, const Progress& p) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << nlohmann::json{{"time", p.time},
+                          {"end_time", p.end_time},
+                          {"step", p.step},
+                          {"wall_seconds", p.wall_seconds},
+                          {"unix_time", std::chrono::duration<double>(
+                                            std::chrono::system_clock::now().time_since_epoch())
+                                            .count()}}
+               .dump()
+        << "\n";
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+}
+
 void sim_usage(FILE* to) {
   std::fprintf(to,
                "usage: wecopt sim CASE.json --out DIR [--threads N] [--checkpoint SECONDS] [--fresh]\n\n"
@@ -29,15 +53,18 @@ void sim_usage(FILE* to) {
                "  --checkpoint S       write a restart point every S wall seconds (default 300)\n"
                "  --fresh              ignore a checkpoint left in DIR and start at t = 0\n"
                "  --max-steps N        stop after N steps (for timing)\n"
+               "  --progress-file F    keep F up to date with the simulated time (JSON), for\n"
+               "                       a scheduler that watches the run from elsewhere\n"
                "Ctrl-C stops the run after the current step and leaves a checkpoint;\n"
                "running the same command again continues from it.\n"
-               "Exit status: 0 done, 1 unstable run, 2 bad case or usage, 130 interrupted.\n");
+               "Exit status: 0 done, 1 unstable run, 2 bad case or usage, 3 another error that\n"
+               "may pass (I/O, an unreadable checkpoint), 130 interrupted.\n");
 }
 
 }  // namespace
 
 int sim_main(int argc, char** argv) {
-  std::string case_path, out;
+  std::string case_path, out, progress_file;
   RunOptions options;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -57,6 +84,7 @@ int sim_main(int argc, char** argv) {
       else if (a == "--checkpoint") options.checkpoint_interval = std::stod(value("--checkpoint"));
       else if (a == "--max-steps") options.max_steps = std::stol(value("--max-steps"));
       else if (a == "--fresh") options.resume = false;
+      else if (a == "--progress-file") progress_file = value("--progress-file");
       else if (!a.empty() && a[0] == '-') {
         std::fprintf(stderr, "wecopt sim: unknown option %s\n", a.c_str());
         sim_usage(stderr);
@@ -82,7 +110,10 @@ int sim_main(int argc, char** argv) {
   try {
     const Case c = load_case_file(case_path);
     ProgressLine line(c.name);
-    options.on_progress = [&](const Progress& p) { line.update(p); };
+    options.on_progress = [&](const Progress& p) {
+      line.update(p);
+      if (!progress_file.empty()) write_progress_file(progress_file, p);
+    };
     const auto summary = run_case(c, options);
     line.finish();
     std::printf("%s: %ld steps, %.3g s simulated in %.1f s wall, %.3g particle-steps/s, %d threads\n",
@@ -102,7 +133,7 @@ int sim_main(int argc, char** argv) {
     return 130;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nwecopt sim: %s\n", e.what());
-    return 1;
+    return 3;
   }
 }
 

@@ -1,5 +1,7 @@
 #include "study_options.hpp"
 
+#include "wecopt/server/options.hpp"
+
 namespace wecopt::cli {
 namespace {
 
@@ -28,6 +30,17 @@ StudyOptions parse_study_options(int argc, char** argv, const std::set<std::stri
       o.positional.push_back(a);
       continue;
     }
+    if (allowed.count("--executor") && (a == "--executor" || a.rfind("--slurm-", 0) == 0)) {
+      if (i + 1 >= argc) throw CommandError(a + " needs a value");
+      try {
+        if (server::read_executor_option(a, argv[i + 1], o.executor)) {
+          ++i;
+          continue;
+        }
+      } catch (const server::UsageError& e) {
+        throw CommandError(e.what());
+      }
+    }
     if (!allowed.count(a)) {
       std::string list;
       for (const auto& x : allowed) list += (list.empty() ? "" : ", ") + x;
@@ -42,6 +55,17 @@ StudyOptions parse_study_options(int argc, char** argv, const std::set<std::stri
     else if (a == "--workers") o.workers = positive_int(a, v, 256);
     else if (a == "--threads-per-case") o.threads_per_case = positive_int(a, v, 256);
     else if (a == "--key") o.idempotency_key = v;
+    else if (a == "--checkpoint-interval") {
+      try {
+        std::size_t used = 0;
+        o.checkpoint_interval = std::stod(v, &used);
+        if (used != v.size() || !(o.checkpoint_interval >= 0.1 && o.checkpoint_interval <= 86400))
+          throw std::invalid_argument(v);
+      } catch (const std::exception&) {
+        throw CommandError("--checkpoint-interval must be a number of seconds in [0.1, 86400] (got \"" +
+                           v + "\")");
+      }
+    }
     else if (a == "--format") {
       if (v != "table" && v != "csv" && v != "json")
         throw CommandError("--format must be table, csv or json (got \"" + v + "\")");

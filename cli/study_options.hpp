@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "study_source.hpp"
+#include "wecopt/server/executor_options.hpp"
 
 namespace wecopt::cli {
 
@@ -16,8 +17,10 @@ struct StudyOptions {
   std::string data_dir = "wecopt-data";
   int workers = 0;           // 0: cores / threads per case
   int threads_per_case = 0;  // 0: cores / workers, at most 4
+  double checkpoint_interval = 300;  // wall seconds
   std::string format = "table";
   std::string idempotency_key;
+  server::ExecutorSettings executor;  // --executor and --slurm-*, where "--executor" is allowed
   bool help = false;
 };
 

@@ -3,7 +3,8 @@ if(NOT TARGET PkgConfig::HTTPLIB)
   message(WARNING "cpp-httplib not found: the server is not built (scripts/install-deps.sh)")
   return()
 endif()
-file(GLOB WECOPT_SERVER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB WECOPT_SERVER_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/slurm/*.cpp)
 add_library(wecopt_server STATIC ${WECOPT_SERVER_SRC})
 target_include_directories(wecopt_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${HDF5_INCLUDE_DIRS})

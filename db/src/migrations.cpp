@@ -85,6 +85,17 @@ ALTER TABLE studies ADD COLUMN driver_state TEXT
 -- Best design, convergence history, main effects, fidelity report (JSON).
 ALTER TABLE studies ADD COLUMN outcome TEXT;
 )SQL"},
+      {3, "cases run by a cluster scheduler: its job id, state and reason", R"SQL(
+-- The run's id at the executor (a Slurm job id), NULL for the local pool.
+-- Set when the job is submitted, cleared when the case is claimed again.
+ALTER TABLE cases ADD COLUMN job_id TEXT;
+-- The scheduler's own words, kept as it said them: the state (PENDING,
+-- RUNNING, COMPLETED, TIMEOUT, PREEMPTED, ...) and its reason (Priority,
+-- Resources, NonZeroExitCode, ...).
+ALTER TABLE cases ADD COLUMN job_state TEXT;
+ALTER TABLE cases ADD COLUMN job_reason TEXT;
+CREATE INDEX cases_jobs ON cases(state, job_id);
+)SQL"},
   };
   return all;
 }

@@ -61,7 +61,8 @@ StudyRecord read_study(const Statement& s) {
 const char* const case_columns =
     "c.id, c.study_id, c.position, c.name, c.variables, c.case_hash, c.solver_version, c.state, "
     "c.sim_time, c.end_time, c.attempts, c.resumes, c.cached_from, c.error, c.queued_at, "
-    "c.started_at, c.heartbeat_at, c.finished_at, c.wall_seconds, c.updated_at";
+    "c.started_at, c.heartbeat_at, c.finished_at, c.wall_seconds, c.updated_at, c.job_id, "
+    "c.job_state, c.job_reason";
 
 CaseRecord read_case(const Statement& s) {
   CaseRecord r;
@@ -85,6 +86,9 @@ CaseRecord read_case(const Statement& s) {
   r.finished_at = s.optional_real(17);
   r.wall_seconds = s.optional_real(18);
   r.updated_at = s.integer(19);
+  r.job_id = s.optional_text(20);
+  r.job_state = s.optional_text(21);
+  r.job_reason = s.optional_text(22);
   return r;
 }
 

@@ -13,8 +13,10 @@ extern const char* const study_counts_cte;
 extern const char* const study_columns;
 StudyRecord read_study(const Statement& s);
 
-// Every case column but case_json, prefixed with "c.".
+// Every case column but case_json, prefixed with "c."; the first column
+// after them is number case_column_count.
 extern const char* const case_columns;
+constexpr int case_column_count = 23;
 CaseRecord read_case(const Statement& s);  // columns as in case_columns
 
 }  // namespace wecopt::db::rows

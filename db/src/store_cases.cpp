@@ -33,8 +33,8 @@ std::optional<CaseRecord> Store::case_by_id(std::int64_t id) {
   s.bind(1, id);
   if (!s.step()) return std::nullopt;
   std::vector<CaseRecord> one{rows::read_case(s)};
-  one[0].case_json = nlohmann::json::parse(s.text(20));
-  one[0].study_deleted = s.integer(21) != 0;
+  one[0].case_json = nlohmann::json::parse(s.text(rows::case_column_count));
+  one[0].study_deleted = s.integer(rows::case_column_count + 1) != 0;
   attach_results(c, one);
   Statement a(c, "SELECT name, path, size, sha256 FROM artifacts WHERE case_id = ? ORDER BY name");
   a.bind(1, id);
@@ -112,7 +112,7 @@ std::optional<CaseRecord> Store::claim_next_case() {
       return std::nullopt;
     }
     CaseRecord r = rows::read_case(next);
-    r.case_json = nlohmann::json::parse(next.text(20));
+    r.case_json = nlohmann::json::parse(next.text(rows::case_column_count));
     if (answer_from_cache(r.id, r.case_hash, stamp)) {
       touch_study(r.study_id, stamp);
       continue;
@@ -120,7 +120,8 @@ std::optional<CaseRecord> Store::claim_next_case() {
     const double now = unix_now();
     Statement(*writer_,
               "UPDATE cases SET state = 'running', attempts = attempts + 1, solver_version = ?, "
-              "started_at = ?, heartbeat_at = ?, finished_at = NULL, updated_at = ? WHERE id = ?")
+              "started_at = ?, heartbeat_at = ?, finished_at = NULL, updated_at = ?, "
+              "job_id = NULL, job_state = NULL, job_reason = NULL WHERE id = ?")
         .bind(1, solver_version_)
         .bind(2, now)
         .bind(3, now)
@@ -134,6 +135,7 @@ std::optional<CaseRecord> Store::claim_next_case() {
     r.solver_version = solver_version_;
     r.started_at = r.heartbeat_at = now;
     r.updated_at = stamp;
+    r.job_id = r.job_state = r.job_reason = std::nullopt;
     return r;
   }
 }
@@ -258,7 +260,7 @@ void Store::requeue_interrupted(std::int64_t case_id) {
   t.commit();
 }
 
-Recovery Store::recover_interrupted(int max_attempts) {
+Recovery Store::recover_interrupted(int max_attempts, bool keep_jobs) {
   std::lock_guard lock(write_mutex_);
   Transaction t(*writer_, Transaction::Mode::write);
   const std::int64_t stamp = next_stamp();
@@ -271,7 +273,8 @@ Recovery Store::recover_interrupted(int max_attempts) {
   {
     Statement s(*writer_,
                 "SELECT c.id, c.attempts, st.cancelled_at IS NOT NULL FROM cases c "
-                "JOIN studies st ON st.id = c.study_id WHERE c.state = 'running'");
+                "JOIN studies st ON st.id = c.study_id WHERE c.state = 'running'" +
+                    std::string(keep_jobs ? " AND c.job_id IS NULL" : ""));
     while (s.step())
       left.push_back({s.integer(0), static_cast<int>(s.integer(1)), s.integer(2) != 0});
   }
@@ -296,6 +299,62 @@ Recovery Store::recover_interrupted(int max_attempts) {
   }
   t.commit();
   return r;
+}
+
+void Store::record_job(std::int64_t case_id, const std::string& job_id, const std::string& state,
+                       const std::string& reason) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  const std::int64_t stamp = next_stamp();
+  Statement(*writer_,
+            "UPDATE cases SET job_id = ?, job_state = ?, job_reason = ?, heartbeat_at = ?, "
+            "updated_at = ? WHERE id = ?")
+      .bind(1, job_id)
+      .bind(2, state)
+      .bind(3, reason)
+      .bind(4, unix_now())
+      .bind(5, stamp)
+      .bind(6, case_id)
+      .run();
+  Statement(*writer_,
+            "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
+      .bind(1, stamp)
+      .bind(2, case_id)
+      .run();
+  t.commit();
+}
+
+void Store::record_job_state(std::int64_t case_id, const std::string& state,
+                             const std::string& reason) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement same(*writer_,
+                 "SELECT 1 FROM cases WHERE id = ? AND job_state IS ? AND job_reason IS ?");
+  same.bind(1, case_id).bind(2, state).bind(3, reason);
+  if (same.step()) return;
+  const std::int64_t stamp = next_stamp();
+  Statement(*writer_, "UPDATE cases SET job_state = ?, job_reason = ?, updated_at = ? WHERE id = ?")
+      .bind(1, state)
+      .bind(2, reason)
+      .bind(3, stamp)
+      .bind(4, case_id)
+      .run();
+  Statement(*writer_,
+            "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
+      .bind(1, stamp)
+      .bind(2, case_id)
+      .run();
+  t.commit();
+}
+
+std::vector<CaseRecord> Store::running_jobs() {
+  auto lease = reader();
+  Statement s(*lease, std::string("SELECT ") + rows::case_columns +
+                          " FROM cases c WHERE c.state = 'running' AND c.job_id IS NOT NULL "
+                          "ORDER BY c.id");
+  std::vector<CaseRecord> out;
+  while (s.step()) out.push_back(rows::read_case(s));
+  return out;
 }
 
 }  // namespace wecopt::db

@@ -7,7 +7,7 @@
 #include "wecopt/server/json_views.hpp"
 #include "wecopt/server/study_engine.hpp"
 #include "wecopt/server/study_request.hpp"
-#include "wecopt/server/worker_pool.hpp"
+#include "wecopt/server/executor.hpp"
 #include "wecopt/solver/run.hpp"
 
 namespace wecopt::server::handlers {
@@ -65,8 +65,9 @@ void health(ApiContext& ctx, const Request&, Response& res) {
              {{"status", "ok"},
               {"solver_version", ctx.store.solver_version()},
               {"schema_version", db::latest_schema_version()},
-              {"workers", ctx.pool.options().workers},
-              {"threads_per_case", ctx.pool.options().threads_per_case},
+              {"executor", ctx.pool.name()},
+              {"workers", ctx.pool.capacity()},
+              {"threads_per_case", ctx.pool.threads_per_case()},
               {"running", ctx.pool.running()},
               {"cases", counts_json(ctx.store.case_counts())}});
 }

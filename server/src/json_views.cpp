@@ -56,7 +56,7 @@ nlohmann::json study_detail_json(const db::StudyRecord& s) {
 }
 
 nlohmann::json case_summary_json(const db::CaseRecord& c) {
-  return {{"id", c.id},
+  nlohmann::json j = {{"id", c.id},
           {"study_id", c.study_id},
           {"position", c.position},
           {"name", c.name},
@@ -77,6 +77,10 @@ nlohmann::json case_summary_json(const db::CaseRecord& c) {
           {"updated_at", c.updated_at},
           {"case_hash", c.case_hash},
           {"results", c.results}};
+  // A case a cluster ran: the scheduler's job and what it last said of it.
+  if (c.job_id)
+    j["job"] = {{"id", *c.job_id}, {"state", or_null(c.job_state)}, {"reason", or_null(c.job_reason)}};
+  return j;
 }
 
 nlohmann::json case_detail_json(const db::CaseRecord& c) {

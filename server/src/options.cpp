@@ -28,8 +28,8 @@ double number_option(std::string_view name, const std::string& value, double lo,
 
 }  // namespace
 
-const char* serve_usage() {
-  return R"(usage: wecopt serve [options]
+std::string serve_usage() {
+  return std::string(R"(usage: wecopt serve [options]
 
 Runs the study service: the REST API under /api/v1, the web page from
 web/, and a pool of workers that run the submitted cases.
@@ -48,7 +48,9 @@ web/, and a pool of workers that run the submitted cases.
   --checkpoint-interval S  wall seconds between checkpoints (default 300)
   --max-attempts N       retry budget of a case (default 3)
   --help                 this text
-)";
+
+Where cases run (docs/cluster.md):
+)") + executor_usage();
 }
 
 std::optional<ServiceOptions> parse_serve_options(int argc, char** argv) {
@@ -74,6 +76,7 @@ std::optional<ServiceOptions> parse_serve_options(int argc, char** argv) {
     else if (a == "--token") o.token = v;
     else if (a == "--checkpoint-interval") o.checkpoint_interval = number_option(a, v, 0.1, 86400);
     else if (a == "--max-attempts") o.max_attempts = static_cast<int>(integer_option(a, v, 1, 100));
+    else if (read_executor_option(a, v, o.executor)) continue;
     else throw UsageError("unknown option '" + a + "' (see --help)");
   }
   if (o.token && o.token->size() < 16)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "wecopt/db/sha256.hpp"
+#include "wecopt/db/store.hpp"
 
 namespace wecopt::server {
 namespace {
@@ -39,6 +40,40 @@ std::vector<db::Artifact> collect_artifacts(const std::filesystem::path& data_di
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   return out;
+}
+
+std::filesystem::path case_folder(const std::filesystem::path& data_dir, std::int64_t case_id) {
+  return data_dir / "cases" / std::to_string(case_id);
+}
+
+void prepare_case_folder(db::Store& store, const std::filesystem::path& data_dir,
+                         std::int64_t case_id) {
+  const auto dir = case_folder(data_dir, case_id);
+  std::filesystem::create_directories(dir);
+  if (std::filesystem::exists(dir / "checkpoint.bin")) store.note_resume(case_id);
+}
+
+void record_success(db::Store& store, const std::filesystem::path& data_dir, std::int64_t case_id,
+                    const nlohmann::json& summary, double wall_seconds) {
+  db::CaseOutcome outcome;
+  outcome.results = flatten_figures(summary.value("figures", nlohmann::json::object()));
+  outcome.artifacts = collect_artifacts(data_dir, case_folder(data_dir, case_id));
+  outcome.wall_seconds = wall_seconds;
+  store.finish_case(case_id, outcome);
+}
+
+db::CaseState record_failure(db::Store& store, std::int64_t case_id, RunFailure kind,
+                             const std::string& message, int max_attempts) {
+  switch (kind) {
+    case RunFailure::invalid_case:
+      return store.fail_attempt(case_id, "invalid case: " + message, false, max_attempts);
+    case RunFailure::permanent:
+      // An unstable run fails the same way every time: retrying wastes cores.
+      return store.fail_attempt(case_id, message, false, max_attempts);
+    case RunFailure::transient:
+      break;
+  }
+  return store.fail_attempt(case_id, message, true, max_attempts);
 }
 
 }  // namespace wecopt::server

@@ -31,13 +31,20 @@ int serve_main(int argc, char** argv) {
     Service service(*options);
     const int port = service.start();
     const auto& o = service.options();
-    std::cout << "wecopt serve: listening on http://" << o.host << ":" << port << " ("
-              << o.workers << " workers x " << o.threads_per_case << " threads, db " << o.db_path
-              << ", data " << o.data_dir << ")" << std::endl;
+    std::cout << "wecopt serve: listening on http://" << o.host << ":" << port << " (";
+    if (o.executor.kind == "slurm")
+      std::cout << "slurm executor: up to " << o.executor.slurm.max_jobs << " jobs x "
+                << o.executor.slurm.cpus_per_case << " CPUs";
+    else
+      std::cout << o.workers << " workers x " << o.threads_per_case << " threads";
+    std::cout << ", db " << o.db_path << ", data " << o.data_dir << ")" << std::endl;
     int sig = 0;
     sigwait(&stop_signals, &sig);
-    std::cout << "wecopt serve: " << (sig == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": stopping; running cases checkpoint and go back to the queue" << std::endl;
+    std::cout << "wecopt serve: " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << ": stopping; "
+              << (o.executor.kind == "slurm"
+                      ? "Slurm jobs run on, and the next start follows them"
+                      : "running cases checkpoint and go back to the queue")
+              << std::endl;
     service.stop();
     std::cout << "wecopt serve: stopped" << std::endl;
   } catch (const std::exception& e) {

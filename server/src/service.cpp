@@ -12,6 +12,7 @@
 #include "wecopt/server/api.hpp"
 #include "wecopt/server/http_io.hpp"
 #include "wecopt/server/study_engine.hpp"
+#include "wecopt/server/executor.hpp"
 #include "wecopt/server/worker_pool.hpp"
 #include "wecopt/solver/run.hpp"
 
@@ -35,7 +36,9 @@ int Service::start() {
   if (const auto parent = fs::path(options_.db_path).parent_path(); !parent.empty())
     fs::create_directories(parent);
   store_ = std::make_unique<db::Store>(options_.db_path, solver_version());
-  const db::Recovery r = store_->recover_interrupted(options_.max_attempts);
+  // Cluster jobs outlive the server: the slurm executor watches them again.
+  const db::Recovery r =
+      store_->recover_interrupted(options_.max_attempts, options_.executor.kind == "slurm");
   if (r.requeued + r.failed + r.cancelled > 0)
     std::cerr << "wecopt serve: found " << r.requeued + r.failed + r.cancelled
               << " case(s) left running: " << r.requeued << " queued again to resume, " << r.failed
@@ -47,7 +50,7 @@ int Service::start() {
   p.data_dir = fs::absolute(options_.data_dir);
   p.checkpoint_interval = options_.checkpoint_interval;
   p.max_attempts = options_.max_attempts;
-  pool_ = std::make_unique<WorkerPool>(*store_, p);
+  pool_ = make_executor(*store_, options_.executor, p);
   studies_ = std::make_unique<StudyEngine>(*store_, *pool_, p.data_dir, options_.max_cases_per_study);
   context_ = std::make_unique<ApiContext>(
       ApiContext{*store_, *pool_, p.data_dir, options_.max_cases_per_study, studies_.get()});

@@ -10,7 +10,7 @@
 #include "wecopt/optimizer/study_driver.hpp"
 #include "wecopt/server/device_builder.hpp"
 #include "wecopt/server/study_outcome.hpp"
-#include "wecopt/server/worker_pool.hpp"
+#include "wecopt/server/executor.hpp"
 #include "wecopt/solver/error.hpp"
 
 namespace wecopt::server {
@@ -33,7 +33,7 @@ struct StudyEngine::Active {
   bool changed = true;
 };
 
-StudyEngine::StudyEngine(db::Store& store, WorkerPool& pool, std::filesystem::path data_dir,
+StudyEngine::StudyEngine(db::Store& store, Executor& pool, std::filesystem::path data_dir,
                          int max_cases_per_study)
     : store_(store), pool_(pool), data_dir_(std::move(data_dir)), max_cases_(max_cases_per_study) {
   // Loads the device table now, which registers the case sections its

@@ -115,10 +115,9 @@ void WorkerPool::run(const db::CaseRecord& c) {
 }
 
 void WorkerPool::run_and_record(const db::CaseRecord& c, Run& handle) {
-  const fs::path dir = options_.data_dir / "cases" / std::to_string(c.id);
+  const fs::path dir = case_folder(options_.data_dir, c.id);
   try {
-    fs::create_directories(dir);
-    if (fs::exists(dir / "checkpoint.bin")) store_.note_resume(c.id);
+    prepare_case_folder(store_, options_.data_dir, c.id);
     const Case spec = parse_case(c.case_json);
     RunOptions o;
     o.out_dir = dir.string();
@@ -136,23 +135,19 @@ void WorkerPool::run_and_record(const db::CaseRecord& c, Run& handle) {
     };
     const auto t0 = Clock::now();
     const nlohmann::json summary = run_case(spec, o);
-    db::CaseOutcome outcome;
-    outcome.results = flatten_figures(summary.value("figures", nlohmann::json::object()));
-    outcome.artifacts = collect_artifacts(options_.data_dir, dir);
-    outcome.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    store_.finish_case(c.id, outcome);
+    record_success(store_, options_.data_dir, c.id, summary,
+                   std::chrono::duration<double>(Clock::now() - t0).count());
   } catch (const Cancelled&) {
     if (handle.by_user) store_.mark_cancelled(c.id);
     else store_.requeue_interrupted(c.id);
   } catch (const CaseError& e) {
-    store_.fail_attempt(c.id, "invalid case: " + format_errors(e.errors()), false,
-                        options_.max_attempts);
+    record_failure(store_, c.id, RunFailure::invalid_case, format_errors(e.errors()),
+                   options_.max_attempts);
   } catch (const SimulationError& e) {
-    // An unstable run fails the same way every time: retrying wastes cores.
-    store_.fail_attempt(c.id, e.what(), false, options_.max_attempts);
+    record_failure(store_, c.id, RunFailure::permanent, e.what(), options_.max_attempts);
   } catch (const std::exception& e) {
     // Anything else (a full disk, an unreadable checkpoint) may pass.
-    store_.fail_attempt(c.id, e.what(), true, options_.max_attempts);
+    record_failure(store_, c.id, RunFailure::transient, e.what(), options_.max_attempts);
   }
 }
 

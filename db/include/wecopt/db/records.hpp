@@ -39,6 +39,9 @@ struct CaseRecord {
   std::optional<double> started_at, heartbeat_at, finished_at, wall_seconds;
   std::int64_t updated_at = 0;
   bool study_deleted = false;
+  // A case a cluster scheduler runs: its job id there, and the state and
+  // reason the scheduler last gave for that job.
+  std::optional<std::string> job_id, job_state, job_reason;
   std::map<std::string, double> results;  // figures of merit by name
   std::vector<Artifact> artifacts;
 

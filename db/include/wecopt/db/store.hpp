@@ -81,8 +81,19 @@ class Store {
   void requeue_interrupted(std::int64_t case_id);
   // At start-up: cases left `running` by a server that died are queued
   // again (their runs resume from checkpoints), or failed once they used
-  // up `max_attempts`, or cancelled when their study was.
-  Recovery recover_interrupted(int max_attempts);
+  // up `max_attempts`, or cancelled when their study was. With
+  // `keep_jobs`, running cases that carry a job id are left alone: their
+  // jobs live on in the cluster, and the executor watches them again.
+  Recovery recover_interrupted(int max_attempts, bool keep_jobs = false);
+
+  // A cluster executor's side. The job a claimed case was submitted as,
+  // and what the scheduler later says of it (state and reason as it gives
+  // them); a write that changes nothing stamps nothing.
+  void record_job(std::int64_t case_id, const std::string& job_id, const std::string& state,
+                  const std::string& reason);
+  void record_job_state(std::int64_t case_id, const std::string& state, const std::string& reason);
+  // Running cases that carry a job id: the jobs to watch after a restart.
+  std::vector<CaseRecord> running_jobs();
 
  private:
   // A reader connection borrowed from the pool for one read.

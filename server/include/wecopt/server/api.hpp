@@ -22,12 +22,12 @@ class Store;
 
 namespace wecopt::server {
 
-class WorkerPool;
+class Executor;
 class StudyEngine;
 
 struct ApiContext {
   db::Store& store;
-  WorkerPool& pool;
+  Executor& pool;
   std::filesystem::path data_dir;
   int max_cases_per_study = 10000;
   StudyEngine* studies = nullptr;  // drives grid, design-list, nlopt and surrogate studies

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "wecopt/server/executor_options.hpp"
+
 namespace wecopt::server {
 
 struct ServiceOptions {
@@ -20,6 +22,7 @@ struct ServiceOptions {
   int max_attempts = 3;              // retry budget per case
   std::size_t max_body_bytes = 32u << 20;
   int max_cases_per_study = 10000;
+  ExecutorSettings executor;         // local (the worker pool) or slurm
 };
 
 class UsageError : public std::runtime_error {
@@ -30,7 +33,7 @@ class UsageError : public std::runtime_error {
 // Throws UsageError naming the bad option and its allowed values. Returns
 // nullopt after printing the help for --help.
 std::optional<ServiceOptions> parse_serve_options(int argc, char** argv);
-const char* serve_usage();
+std::string serve_usage();
 
 bool is_loopback_host(const std::string& host);
 // Fills in workers and threads per case so that their product does not

@@ -18,7 +18,7 @@ class Store;
 
 namespace wecopt::server {
 
-class WorkerPool;
+class Executor;
 class StudyEngine;
 struct ApiContext;
 
@@ -41,7 +41,7 @@ class Service {
 
   ServiceOptions options_;
   std::unique_ptr<db::Store> store_;
-  std::unique_ptr<WorkerPool> pool_;
+  std::unique_ptr<Executor> pool_;
   std::unique_ptr<StudyEngine> studies_;
   std::unique_ptr<ApiContext> context_;
   std::unique_ptr<httplib::Server> http_;

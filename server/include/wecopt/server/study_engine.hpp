@@ -32,7 +32,7 @@ class Store;
 
 namespace wecopt::server {
 
-class WorkerPool;
+class Executor;
 
 // The stored kind of a driven study: "grid", "designs" (method list),
 // "nlopt" or "surrogate". A named list of cases keeps the kind "list".
@@ -55,7 +55,7 @@ opt::StudySpec validate_study(const nlohmann::json& body, int max_cases);
 
 class StudyEngine {
  public:
-  StudyEngine(db::Store& store, WorkerPool& pool, std::filesystem::path data_dir,
+  StudyEngine(db::Store& store, Executor& pool, std::filesystem::path data_dir,
               int max_cases_per_study = 10000);
   ~StudyEngine();
   StudyEngine(const StudyEngine&) = delete;
@@ -92,7 +92,7 @@ class StudyEngine {
   void save(Active& a, bool final);
 
   db::Store& store_;
-  WorkerPool& pool_;
+  Executor& pool_;
   std::filesystem::path data_dir_;
   int max_cases_;
   mutable std::mutex mutex_;

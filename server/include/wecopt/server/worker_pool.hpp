@@ -1,5 +1,6 @@
 #pragma once
-// The workers that run queued cases: each claims a case from the store,
+// The `local` executor, workers that run queued cases in this process:
+// each claims a case from the store,
 // runs the solver on it in its own folder under the data directory, and
 // records progress, outcome, results and artifacts. Cancel and shutdown
 // both stop a run through the solver's cancel flag; a run stopped by
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "wecopt/db/records.hpp"
+#include "wecopt/server/executor.hpp"
 
 namespace wecopt::db {
 class Store;
@@ -32,25 +34,25 @@ struct PoolOptions {
   double progress_write_interval = 1.0;  // wall seconds between progress writes
 };
 
-class WorkerPool {
+class WorkerPool : public Executor {
  public:
   WorkerPool(db::Store& store, PoolOptions options);
-  ~WorkerPool();
+  ~WorkerPool() override;
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  void start();
-  // New work was queued: idle workers look for it now rather than at their
-  // next poll.
-  void wake();
-  // Stops these cases' runs (a user's cancel); they end as cancelled.
-  void cancel(const std::vector<std::int64_t>& case_ids);
+  void start() override;
+  void wake() override;
+  void cancel(const std::vector<std::int64_t>& case_ids) override;
   // Stops taking work, asks every run to checkpoint and stop, waits for the
   // workers. Those runs are queued again.
-  void shutdown();
+  void shutdown() override;
 
+  const char* name() const override { return "local"; }
+  int capacity() const override { return options_.workers; }
+  int threads_per_case() const override { return options_.threads_per_case; }
+  int running() const override;
   const PoolOptions& options() const { return options_; }
-  int running() const;
 
  private:
   struct Run {
