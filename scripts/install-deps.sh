@@ -12,6 +12,9 @@ packages=(
   # NodeSource's nodejs; on stock Debian also install `npm`), and the
   # browser test drives Debian's Chromium headless.
   nodejs chromium
+  # The slurm executor's tests run a one-node Slurm here
+  # (scripts/slurm-local.sh); munge authenticates its daemons.
+  slurm-wlm munge
 )
 if [ -n "${WECOPT_EXTRA_PACKAGES:-}" ]; then
   read -r -a extra <<<"$WECOPT_EXTRA_PACKAGES"
