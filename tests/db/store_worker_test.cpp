@@ -136,4 +136,42 @@ TEST(StoreWorker, ProgressAndResumesAreRecorded) {
   EXPECT_GE(*r->heartbeat_at, *r->started_at);
 }
 
+TEST(StoreWorker, ClusterJobsAreRecordedKeptThroughRecoveryAndClearedOnTheNextClaim) {
+  test::TempDb tmp;
+  Store s(tmp.path(), "v1");
+  s.create_study(study_of({"on-cluster", "local"}));
+  auto job = s.claim_next_case();
+  auto local = s.claim_next_case();
+  ASSERT_TRUE(job && local);
+  s.record_job(job->id, "4711", "PENDING", "Priority");
+  const auto before = s.case_by_id(job->id)->updated_at;
+  s.record_job_state(job->id, "PENDING", "Priority");  // nothing new: no stamp
+  EXPECT_EQ(s.case_by_id(job->id)->updated_at, before);
+  s.record_job_state(job->id, "RUNNING", "None");
+  auto c = s.case_by_id(job->id);
+  EXPECT_GT(c->updated_at, before);
+  EXPECT_EQ(c->job_id, "4711");
+  EXPECT_EQ(c->job_state, "RUNNING");
+  EXPECT_EQ(c->job_reason, "None");
+
+  // A restarted server with a cluster executor: the job's case stays
+  // running for the executor to follow; the case without a job is queued.
+  const Recovery r = s.recover_interrupted(3, true);
+  EXPECT_EQ(r.requeued, 1);
+  auto jobs = s.running_jobs();
+  ASSERT_EQ(jobs.size(), 1u);
+  EXPECT_EQ(jobs[0].id, job->id);
+  EXPECT_EQ(jobs[0].job_id, "4711");
+  EXPECT_EQ(s.case_by_id(local->id)->state, CaseState::queued);
+
+  // Its next attempt is a new job: the old id must not be followed again.
+  s.fail_attempt(job->id, "Slurm job 4711 NODE_FAIL", true, 3);
+  EXPECT_EQ(s.case_by_id(job->id)->job_state, "RUNNING");  // kept until claimed again
+  auto again = s.claim_next_case();
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->id, job->id);
+  EXPECT_FALSE(s.case_by_id(job->id)->job_id.has_value());
+  EXPECT_TRUE(s.running_jobs().empty());
+}
+
 }  // namespace wecopt::db
