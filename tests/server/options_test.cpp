@@ -77,4 +77,41 @@ TEST(ServeOptions, PoolNeverOversubscribesTheCores) {
 
 TEST(ServeOptions, HelpReturnsNothingToRun) { EXPECT_FALSE(parse({"--help"})); }
 
+TEST(ServeOptions, ReadsTheSlurmExecutorsSettings) {
+  auto o = parse({"--executor", "slurm", "--slurm-partition", "short", "--slurm-account", "waves",
+                  "--slurm-time", "1-02:00:00", "--slurm-cpus-per-case", "8", "--slurm-option",
+                  "--qos=low", "--slurm-option", "--mem=4G", "--slurm-wecopt", "/opt/bin/wecopt",
+                  "--slurm-max-jobs", "20", "--slurm-poll-interval", "2.5"});
+  ASSERT_TRUE(o);
+  const auto& s = o->executor.slurm;
+  EXPECT_EQ(o->executor.kind, "slurm");
+  EXPECT_EQ(s.partition, "short");
+  EXPECT_EQ(s.account, "waves");
+  EXPECT_EQ(s.time_limit, "1-02:00:00");
+  EXPECT_EQ(s.cpus_per_case, 8);
+  EXPECT_EQ(s.extra_options, (std::vector<std::string>{"--qos=low", "--mem=4G"}));
+  EXPECT_EQ(s.wecopt_binary, "/opt/bin/wecopt");
+  EXPECT_EQ(s.max_jobs, 20);
+  EXPECT_DOUBLE_EQ(s.poll_interval, 2.5);
+  EXPECT_EQ(parse({})->executor.kind, "local");
+}
+
+TEST(ServeOptions, BadExecutorSettingsNameTheOptionAndWhatItTakes) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> bad = {
+      {{"--executor", "pbs"}, "--executor must be local or slurm"},
+      {{"--slurm-time", "two hours"}, "--slurm-time must be a Slurm time limit"},
+      {{"--slurm-cpus-per-case", "0"}, "--slurm-cpus-per-case must be an integer in [1, 1024]"},
+      {{"--slurm-option", "qos=low"}, "--slurm-option takes one sbatch option"},
+      {{"--slurm-wecopt", "bin/wecopt"}, "--slurm-wecopt must be an absolute path"},
+  };
+  for (const auto& [args, message] : bad) {
+    try {
+      parse(args);
+      ADD_FAILURE() << args[0] << " " << args[1] << " was accepted";
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace wecopt::server

@@ -213,9 +213,15 @@ bool SlurmExecutor::submit(const db::CaseRecord& c) {
     j.id = id;
     j.state = "PENDING";
     j.reason = "submitted";
-    std::lock_guard lock(mutex_);
-    jobs_[c.id] = j;
-    submit_failures_ = 0;
+    bool cancel_now = false;
+    {
+      std::lock_guard lock(mutex_);
+      // A cancel that came while sbatch ran found no job to stop yet.
+      cancel_now = j.cancel_requested = cancel_requested_.erase(c.id) > 0;
+      jobs_[c.id] = j;
+      submit_failures_ = 0;
+    }
+    if (cancel_now) cancel({c.id});
     return true;
   } catch (const slurm::SchedulerError& e) {
     // A bad partition or account fails every time: the attempts run out
