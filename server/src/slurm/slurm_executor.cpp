@@ -50,6 +50,8 @@ std::string log_tail(const fs::path& dir) {
   std::string tail;
   if (const auto at = text.rfind("wecopt sim:"); at != std::string::npos) {
     tail = text.substr(at + 12);
+    // sim's pointer to the partial results names the folder the case already has.
+    tail = tail.substr(0, tail.find("\nresults up to that point"));
   } else {
     std::size_t start = text.size();
     for (int lines = 0; lines < 4 && start > 0; ++lines) {
