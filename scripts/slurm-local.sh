@@ -24,6 +24,10 @@ node_ready() {
 }
 
 write_config() {
+  # Never replaces a real cluster's configuration.
+  if [ -s "$conf" ] && ! grep -q "Written by wecopt's scripts/slurm-local.sh" "$conf"; then
+    fail "$conf exists and was not written by this script: point wecopt at that cluster instead (docs/cluster.md)"
+  fi
   mkdir -p /etc/slurm "$state/spool/ctld" "$state/spool/d"
   local cpus memory
   cpus=$(nproc)
