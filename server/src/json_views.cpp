@@ -56,27 +56,31 @@ nlohmann::json study_detail_json(const db::StudyRecord& s) {
 }
 
 nlohmann::json case_summary_json(const db::CaseRecord& c) {
-  return {{"id", c.id},
-          {"study_id", c.study_id},
-          {"position", c.position},
-          {"name", c.name},
-          {"variables", c.variables},
-          {"state", db::to_string(c.state)},
-          {"progress", c.progress()},
-          {"sim_time", c.sim_time},
-          {"end_time", c.end_time},
-          {"attempts", c.attempts},
-          {"resumes", c.resumes},
-          {"cached_from", or_null(c.cached_from)},
-          {"error", or_null(c.error)},
-          {"queued_at", c.queued_at},
-          {"started_at", or_null(c.started_at)},
-          {"heartbeat_at", or_null(c.heartbeat_at)},
-          {"finished_at", or_null(c.finished_at)},
-          {"wall_seconds", or_null(c.wall_seconds)},
-          {"updated_at", c.updated_at},
-          {"case_hash", c.case_hash},
-          {"results", c.results}};
+  nlohmann::json j = {{"id", c.id},
+                      {"study_id", c.study_id},
+                      {"position", c.position},
+                      {"name", c.name},
+                      {"variables", c.variables},
+                      {"state", db::to_string(c.state)},
+                      {"progress", c.progress()},
+                      {"sim_time", c.sim_time},
+                      {"end_time", c.end_time},
+                      {"attempts", c.attempts},
+                      {"resumes", c.resumes},
+                      {"cached_from", or_null(c.cached_from)},
+                      {"error", or_null(c.error)},
+                      {"queued_at", c.queued_at},
+                      {"started_at", or_null(c.started_at)},
+                      {"heartbeat_at", or_null(c.heartbeat_at)},
+                      {"finished_at", or_null(c.finished_at)},
+                      {"wall_seconds", or_null(c.wall_seconds)},
+                      {"updated_at", c.updated_at},
+                      {"case_hash", c.case_hash},
+                      {"results", c.results}};
+  // A case a cluster ran: the scheduler's job and what it last said of it.
+  if (c.job_id)
+    j["job"] = {{"id", *c.job_id}, {"state", or_null(c.job_state)}, {"reason", or_null(c.job_reason)}};
+  return j;
 }
 
 nlohmann::json case_detail_json(const db::CaseRecord& c) {
