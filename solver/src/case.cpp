@@ -223,6 +223,11 @@ Case parse_case(const nlohmann::json& j) {
   for (auto& s : extra)
     if (r.has(s.key)) r.object(s.key, true, [&](FieldReader& f) { s.read(f, c); });
   r.finish();
+  // After a section's own errors a paddle it did not drive is no news.
+  const bool read_cleanly = errors.empty();
+  for (const auto& w : c.walls)
+    if (read_cleanly && w.motion)
+      if (auto why = w.motion->unready()) errors.push_back(*why);
   if (errors.empty() && c.fluid_regions.empty())
     r.fail("fluid_regions", "is empty: a case needs at least one fluid region (or a section that makes them)");
   if (errors.empty()) check_consistency(r, c);

@@ -39,6 +39,13 @@ waves::WallPointKinematics PaddleMotion::at(Vec2 r0, double t) const {
   return rest;
 }
 
+std::optional<FieldError> PaddleMotion::unready() const {
+  if (bound()) return std::nullopt;
+  return FieldError{field_ + "/type", std::string("is \"") + (kind_ == PaddleKind::flap ? "flap" : "piston") +
+                                          "\", a paddle that only a \"waves\" section drives; the case has none, "
+                                          "so the paddle would stay at rest"};
+}
+
 Vec2 PaddleMotion::position(Vec2 r0, double t) const { return vec(at(r0, t).position); }
 Vec2 PaddleMotion::velocity(Vec2 r0, double t) const { return vec(at(r0, t).velocity); }
 Vec2 PaddleMotion::acceleration(Vec2 r0, double t) const { return vec(at(r0, t).acceleration); }

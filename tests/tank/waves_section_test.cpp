@@ -2,7 +2,8 @@
 // and the allowed value: a wave steeper than the breaking limit (Miche;
 // H/lambda = 1/7 at d = lambda is 0.1429 > 0.142 tanh(2 pi) = 0.1420), too
 // few particles per wave height, a gauge outside the water, a damping zone
-// reaching the paddle.
+// reaching the paddle; and parse_case refuses a paddle no waves section
+// drives.
 #include <gtest/gtest.h>
 
 #include "tank_case.hpp"
@@ -87,6 +88,20 @@ TEST_F(WavesSection, NeedsExactlyOneWaveAndAPaddle) {
   auto k = deep_tank(0.1);
   k["walls"][0].erase("motion");
   EXPECT_TRUE(names(errors_of(k), "/waves", "no wall has a \"flap\" or \"piston\" motion"));
+}
+
+TEST_F(WavesSection, RefusesAPaddleWithoutAWavesSection) {
+  for (const char* type : {"flap", "piston"}) {
+    auto j = deep_tank(0.1);
+    j.erase("waves");
+    if (std::string(type) == "piston") j["walls"][0]["motion"] = {{"type", "piston"}};
+    const auto e = errors_of(j);
+    EXPECT_TRUE(names(e, "/walls/0/motion/type", "only a \"waves\" section drives")) << type << format_errors(e);
+  }
+  auto still = deep_tank(0.1);
+  still.erase("waves");
+  still["walls"][0].erase("motion");
+  EXPECT_TRUE(errors_of(still).empty()) << format_errors(errors_of(still));
 }
 
 TEST_F(WavesSection, RefusesABadSpectrumBand) {

@@ -3,10 +3,12 @@
 // position r0 at t = 0. Paddles (flap, piston) are motions of this kind.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "wecopt/solver/error.hpp"
 #include "wecopt/solver/vec2.hpp"
 
 namespace wecopt {
@@ -20,6 +22,10 @@ class WallMotion {
   virtual Vec2 position(Vec2 r0, double t) const = 0;
   virtual Vec2 velocity(Vec2 r0, double t) const = 0;
   virtual Vec2 acceleration(Vec2 r0, double t) const = 0;
+  // The field and the reason this motion cannot run as read, or nothing. A
+  // motion that a case section must drive (a paddle, driven by "waves")
+  // says so here; parse_case asks once every section has had its turn.
+  virtual std::optional<FieldError> unready() const { return std::nullopt; }
 };
 
 // A motion type readable from a case file: `"motion": {"type": NAME, ...}`.

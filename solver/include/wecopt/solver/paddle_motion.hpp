@@ -3,9 +3,8 @@
 //   "motion": {"type": "flap", "hinge": [x, z]}   or   {"type": "piston"}
 // and is at rest until the case's "waves" section drives it: parse_case
 // reads the walls before the sections, so the section binds every paddle
-// to its wave. A paddle without a "waves" section stays at rest: the core
-// has no check that runs after the sections, so that case cannot be
-// refused at parse time (see docs/validation.md, "Wave tank").
+// to its wave. A paddle no section drove is refused by parse_case
+// (unready), naming the motion's field.
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +38,7 @@ class PaddleMotion final : public WallMotion {
   Vec2 position(Vec2 r0, double t) const override;
   Vec2 velocity(Vec2 r0, double t) const override;
   Vec2 acceleration(Vec2 r0, double t) const override;
+  std::optional<FieldError> unready() const override;
 
  private:
   waves::WallPointKinematics at(Vec2 r0, double t) const;
