@@ -16,7 +16,7 @@ import sys
 BEACH_SLOPE = math.tan(math.radians(21.8))  # 0.4
 
 
-def table31_case(wavelength, steepness, dx_per_wavelength, periods, allow_breaking):
+def table31_case(wavelength, steepness, dx_per_wavelength, periods, allow_breaking, min_particles_per_height=None):
     lam = wavelength
     d = lam
     dx = lam / dx_per_wavelength
@@ -52,6 +52,8 @@ def table31_case(wavelength, steepness, dx_per_wavelength, periods, allow_breaki
     }
     if allow_breaking:
         case["waves"]["allow_breaking"] = True
+    if min_particles_per_height is not None:
+        case["waves"]["min_particles_per_height"] = min_particles_per_height
     return case
 
 
@@ -62,10 +64,13 @@ def main():
     p.add_argument("--dx-per-wavelength", type=float, default=100, help="lambda / dx (default 100)")
     p.add_argument("--periods", type=float, default=20, help="simulated time in wave periods (default 20)")
     p.add_argument("--allow-breaking", action="store_true", help="run a wave beyond the Miche limit on purpose")
+    p.add_argument("--min-particles-per-height", type=float,
+                   help="lower the waves section's H / dx floor (default 8) for a coarse run, e.g. 5 at lambda/50")
     a = p.parse_args()
     if not 0 < a.wavelength <= 100:
         sys.exit("--wavelength must be in (0, 100] m")
-    json.dump(table31_case(a.wavelength, a.steepness, a.dx_per_wavelength, a.periods, a.allow_breaking),
+    json.dump(table31_case(a.wavelength, a.steepness, a.dx_per_wavelength, a.periods, a.allow_breaking,
+                           a.min_particles_per_height),
               sys.stdout, indent=2)
     sys.stdout.write("\n")
 
