@@ -73,12 +73,13 @@ TEST(PaddleMotion, DepthIsTheStillWaterAboveTheHinge) {
   EXPECT_DOUBLE_EQ(d.wave_celerity, waves::phase_celerity(wave.wave_number, 0.3));
 }
 
-TEST(PaddleMotion, APaddleWithoutAWavesSectionStaysAtRest) {
-  register_wave_tank();
-  auto j = flap_tank_json({}, regular);
-  j.erase("waves");
-  const Case c = parse_case(j);
+TEST(PaddleMotion, AnUndrivenPaddleStaysAtRestAndSaysWhy) {
+  // parse_case refuses such a case (waves_section_test); the motion itself
+  // stays at rest and names its field.
+  const PaddleMotion flap(PaddleKind::flap, {0, 0}, "/walls/0/motion");
   const Vec2 r0{-0.01, 0.2};
-  EXPECT_EQ(c.walls[0].motion->position(r0, 1.0).x, r0.x);
-  EXPECT_EQ(c.walls[0].motion->velocity(r0, 1.0).x, 0.0);
+  EXPECT_EQ(flap.position(r0, 1.0).x, r0.x);
+  EXPECT_EQ(flap.velocity(r0, 1.0).x, 0.0);
+  ASSERT_TRUE(flap.unready().has_value());
+  EXPECT_EQ(flap.unready()->field, "/walls/0/motion/type");
 }
