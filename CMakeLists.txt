@@ -11,11 +11,18 @@ endif()
 option(WECOPT_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(WECOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(WECOPT_BUILD_BENCH "Build the benchmarks" ON)
-set(WECOPT_ARCH "x86-64-v2" CACHE STRING "Value for -march in Release builds")
+# x86-64-v3 (AVX2, FMA): the neighbour loops run 4 doubles wide. Any x86
+# server since about 2015 has it; set x86-64-v2 for an older machine.
+set(WECOPT_ARCH "x86-64-v3" CACHE STRING "Value for -march in Release builds")
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG -march=${WECOPT_ARCH}")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g -DNDEBUG -march=${WECOPT_ARCH}")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Nothing reads errno or floating-point trap flags. Without these, sqrt in
+# the neighbour loops is a possible library call and the kernel's selects
+# are branches, and those loops do not vectorise. Neither changes a value:
+# no reassociation, IEEE results as before.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 if(WECOPT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,7 +25,7 @@ using namespace wecopt;
 namespace {
 
 struct Sample {
-  double wall, particle_steps_per_s, pairs_per_s, sim_time;
+  double wall, cpu, particle_steps_per_s, pairs_per_s, sim_time;
   long steps;
   PassTimes passes;
 };
@@ -34,6 +35,14 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// CPU seconds of all threads: on a shared machine the wall time of a
+// 1-thread run includes other processes' time slices, its CPU time does not.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
 Sample run_once(const Case& c, long steps, bool full) {
   Simulation sim(c);
   for (int i = 0; i < 10 && !full; ++i) sim.advance();  // warm caches and lists
@@ -41,15 +50,17 @@ Sample run_once(const Case& c, long steps, bool full) {
   const double t_start = sim.time();
   const long s0 = sim.steps();
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = process_cpu_seconds();
   if (full)
     while (sim.time() < c.end_time) sim.advance();
   else
     for (long s = 0; s < steps; ++s) sim.advance();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = process_cpu_seconds() - cpu0;
   const long n = sim.steps() - s0;
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < sim.particles().size(); ++i) pairs += sim.neighbours().count(i);
-  Sample out{wall, double(sim.particles().size()) * n / wall, double(pairs) * n / wall, sim.time() - t_start, n, {}};
+  Sample out{wall, cpu, double(sim.particles().size()) * n / wall, double(pairs) * n / wall, sim.time() - t_start, n, {}};
   const auto a = sim.pass_times().values(), b = before.values();
   double* dst = &out.passes.search;
   for (std::size_t k = 0; k < a.size(); ++k) dst[k] = a[k] - b[k];
@@ -87,23 +98,24 @@ int main(int argc, char** argv) {
   double base = 0;
   for (int t : threads) {
     omp_set_num_threads(t);
-    std::vector<double> pss, wall, per_sim_s, pairs;
-    std::vector<std::array<double, 9>> passes;
+    std::vector<double> pss, wall, cpu, per_sim_s, pairs;
+    std::vector<std::array<double, PassTimes::names.size()>> passes;
     for (int r = 0; r < repeats; ++r) {
       const Sample s = run_once(c, steps, full);
       pss.push_back(s.particle_steps_per_s);
       wall.push_back(s.wall);
+      cpu.push_back(s.cpu);
       pairs.push_back(s.pairs_per_s);
       per_sim_s.push_back(s.wall / s.sim_time);
       passes.push_back(s.passes.values());
-      std::printf("  threads %d run %d: %ld steps, %.2f s wall, %.3g particle-steps/s\n", t, r + 1, s.steps, s.wall,
-                  s.particle_steps_per_s);
+      std::printf("  threads %d run %d: %ld steps, %.2f s wall, %.2f s CPU, %.3g particle-steps/s\n", t, r + 1,
+                  s.steps, s.wall, s.cpu, s.particle_steps_per_s);
     }
     const double m = median(pss);
     if (t == threads.front()) base = m;
     std::printf("threads %d: median %.3g particle-steps/s, %.3g pair-interactions/s, %.1f s wall per simulated s, "
-                "median wall %.2f s, speed-up %.2fx\n",
-                t, m, median(pairs), median(per_sim_s), median(wall), m / base);
+                "median wall %.2f s, median CPU %.2f s, speed-up %.2fx\n",
+                t, m, median(pairs), median(per_sim_s), median(wall), median(cpu), m / base);
     std::printf("  passes (median s):");
     for (std::size_t k = 0; k < PassTimes::names.size(); ++k) {
       std::vector<double> v;

@@ -1,5 +1,5 @@
-// The three neighbour passes of one evaluation of the scheme (chapter 2):
-// volumes and wall pressure, the CSPH correction, then continuity and
+// The two neighbour passes of one evaluation of the scheme (chapter 2):
+// volumes and wall pressure, then the CSPH correction with continuity and
 // momentum. Each pass writes only to its own particle i: no atomics.
 #include <cmath>
 
@@ -14,9 +14,10 @@ void Simulation::volume_pass() {
   const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
   const Vec2 g = case_.gravity;
+  const real *x = p_.x.data(), *z = p_.z.data(), *rho = p_.rho.data(), *pres = p_.p.data();
   double count_sum = 0;
   std::size_t fluid = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count_sum, fluid)
+#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count_sum, fluid)
   for (std::size_t i = 0; i < n; ++i) {
     const ParticleKind k = p_.kind[i];
     if (k == ParticleKind::lost) continue;
@@ -26,76 +27,124 @@ void Simulation::volume_pass() {
     if (k == ParticleKind::fluid) {
       real sum = w0;
       std::uint32_t inside = 0;
+#pragma omp simd reduction(+ : sum, inside)
       for (std::uint32_t a = 0; a < m; ++a) {
         const std::uint32_t j = nb[a];
-        const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-        if (r2 >= support2) continue;
-        sum += kernel_.value(std::sqrt(r2));
-        ++inside;
+        const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+        sum += kernel_.value(std::sqrt(r2));  // zero past the support
+        inside += r2 < support2;
       }
       p_.vol[i] = 1 / sum;
       p_.neighbours[i] = static_cast<std::uint16_t>(std::min<std::uint32_t>(inside, 65535));
       count_sum += inside;
       ++fluid;
     } else {
+      // A solid's list holds fluid particles only (NeighbourSearch).
       real sum = 0, sp = 0, srx = 0, srz = 0;
+#pragma omp simd reduction(+ : sum, sp, srx, srz)
       for (std::uint32_t a = 0; a < m; ++a) {
         const std::uint32_t j = nb[a];
-        if (p_.kind[j] != ParticleKind::fluid) continue;
-        const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-        if (r2 >= support2) continue;
+        const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
         const real wij = kernel_.value(std::sqrt(r2));
+        const real rw = rho[j] * wij;
         sum += wij;
-        sp += p_.p[j] * wij;
-        srx += p_.rho[j] * dx * wij;
-        srz += p_.rho[j] * dz * wij;
+        sp += pres[j] * wij;
+        srx += rw * dx;
+        srz += rw * dz;
       }
       real pw = 0;
       if (sum > 0) pw = std::max<real>(0, (sp + (g.x - p_.ax[i]) * srx + (g.z - p_.az[i]) * srz) / sum);
       p_.p[i] = pw;
       p_.rho[i] = eos_.density(pw);
       p_.vol[i] = mass_ / p_.rho[i];
+      pressure_term_[i] = pw / (p_.rho[i] * p_.rho[i]);
     }
   }
   mean_neighbours_ = fluid > 0 ? count_sum / fluid : 0;
 }
 
-// alpha_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij (2.8); the corrected
-// kernel gradient is alpha_i^-T grad_i W_ij, stored as b = alpha^-T. Where
-// alpha is near-singular (free surface, few neighbours) b = I.
-void Simulation::correction_pass() {
+// One sweep over i's neighbours gives both the CSPH matrix
+// alpha_i = sum_j V_j (r_j - r_i) (x) grad_i W_ij (2.8) and the sums of
+// continuity (2.9) and momentum (2.10). Those sums use the corrected
+// gradient B_i grad_i W_ij, B_i = alpha_i^-T, which is linear in B_i and
+// the same for every j: each sum is accumulated as a tensor against the
+// plain gradient and contracted with B_i at the end. Where alpha is
+// near-singular (free surface, few neighbours) B_i = I.
+void Simulation::correction_and_rates_pass() {
+  if (case_.numerics.delta_sph > 0)
+    correction_and_rates_sweep<true>();
+  else
+    correction_and_rates_sweep<false>();
+}
+
+template <bool WithDiffusion>
+void Simulation::correction_and_rates_sweep() {
   const std::size_t n = p_.size();
-  const real support2 = kernel_.support() * kernel_.support();
   const real min_det = case_.numerics.csph_min_det;
   const std::uint32_t min_nb = static_cast<std::uint32_t>(case_.numerics.csph_min_neighbours);
   const real surface_count = case_.numerics.free_surface_ratio * mean_neighbours_;
-#pragma omp parallel for schedule(static)
+  const real eta2 = 0.01 * kernel_.h() * kernel_.h();
+  const real visc = viscous_coefficient();
+  const Vec2 g = case_.gravity;
+  // Optional density diffusion (delta-SPH, Molteni & Colagrossi 2009) with
+  // the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):
+  // off by default, the thesis' scheme has none.
+  const real delta = case_.numerics.delta_sph * kernel_.h() * eos_.c0 * 2;
+  const real hydro = eos_.rho0 * -g.z / (eos_.c0 * eos_.c0);
+  const real *x = p_.x.data(), *z = p_.z.data(), *u = p_.u.data(), *w = p_.w.data();
+  const real *vol = p_.vol.data(), *rho = p_.rho.data(), *pr2 = pressure_term_.data();
+  const ParticleKind* kind = p_.kind.data();
+  const real* fluid = fluid_weight_.data();
+  real accel_max2 = 0;
+#pragma omp parallel for schedule(dynamic, 512) reduction(max : accel_max2)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != ParticleKind::fluid) continue;
-    const real xi = p_.x[i], zi = p_.z[i];
+    if (kind[i] != ParticleKind::fluid) continue;
+    const real xi = x[i], zi = z[i], ui = u[i], wi = w[i], rhoi = rho[i];
+    const real pi_rho2 = pr2[i];
     const std::uint32_t* nb = search_.list(i);
     const std::uint32_t m = search_.count(i);
-    real a11 = 0, a12 = 0, a21 = 0, a22 = 0;
+    // a: -alpha (symmetric); d: V u_ij (x) r_ij f; fp, fv: the pressure and
+    // viscous pair weights times V r_ij f. Pairs past the support add zero.
+    real axx = 0, axz = 0, azz = 0;
+    real dux = 0, duz = 0, dwx = 0, dwz = 0;
+    real fpx = 0, fpz = 0, fvx = 0, fvz = 0, diffusion = 0;
+#pragma omp simd reduction(+ : axx, axz, azz, dux, duz, dwx, dwz, fpx, fpz, fvx, fvz, diffusion)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
-      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-      if (r2 >= support2 || r2 == 0) continue;
-      const real r = std::sqrt(r2);
-      const real f = p_.vol[j] * kernel_.derivative(r) / r;  // grad W = f_ij r_ij / V_j
-      // (r_j - r_i) = -(dx, dz)
-      a11 -= dx * f * dx, a12 -= dx * f * dz;
-      a21 -= dz * f * dx, a22 -= dz * f * dz;
+      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+      const real f = kernel_.derivative_over_r(std::sqrt(r2));  // grad_i W_ij = f r_ij
+      const real vf = vol[j] * f;
+      const real fx = vf * dx, fz = vf * dz;
+      axx += fx * dx, axz += fx * dz, azz += fz * dz;
+      const real uij = ui - u[j], wij = wi - w[j];
+      dux += uij * fx, duz += uij * fz, dwx += wij * fx, dwz += wij * fz;
+      const real pres = pi_rho2 + pr2[j];
+      fpx += pres * fx, fpz += pres * fz;
+      const real vis = (uij * dx + wij * dz) / (r2 + eta2);
+      fvx += vis * fx, fvz += vis * fz;
+      if constexpr (WithDiffusion) {
+        const real fluid_j = fluid[j];
+        const real rho_t = (rho[j] - rhoi) - hydro * dz;  // rho_j^H - rho_i^H = rho0 g (z_i - z_j) / c0^2
+        diffusion -= fluid_j * vf * rho_t;                 // (r_j - r_i) . grad_i W_ij / r^2 = -f
+      }
     }
     p_.free_surface[i] = p_.neighbours[i] < surface_count;
-    const real det = a11 * a22 - a12 * a21;
+    // alpha = -[axx axz; axz azz]: alpha^-1 = [azz -axz; -axz axx] / det (det of -a = det of a).
+    const real det = axx * azz - axz * axz;
+    real b11 = 1, b12 = 0, b21 = 0, b22 = 1;
     if (det > min_det && p_.neighbours[i] >= min_nb) {
-      // alpha^-1 = [a22 -a12; -a21 a11] / det; store its transpose.
-      p_.b11[i] = a22 / det, p_.b12[i] = -a21 / det;
-      p_.b21[i] = -a12 / det, p_.b22[i] = a11 / det;
-    } else {
-      p_.b11[i] = 1, p_.b12[i] = 0, p_.b21[i] = 0, p_.b22[i] = 1;
+      b11 = -azz / det, b12 = axz / det, b21 = axz / det, b22 = -axx / det;
     }
+    p_.b11[i] = b11, p_.b12[i] = b12, p_.b21[i] = b21, p_.b22[i] = b22;
+    // B . grad W = [b11 b12; b21 b22] (dx, dz) f, contracted with each sum.
+    const real div = b11 * dux + b12 * duz + b21 * dwx + b22 * dwz;
+    p_.drho[i] = rhoi * div + delta * diffusion;                                                    // (2.9)
+    const real ax = -rhoi * (b11 * fpx + b12 * fpz) + visc / rhoi * (b11 * fvx + b12 * fvz) + g.x;  // (2.10)
+    const real az = -rhoi * (b21 * fpx + b22 * fpz) + visc / rhoi * (b21 * fvx + b22 * fvz) + g.z;
+    p_.ax[i] = ax, p_.az[i] = az;
+    accel_max2 = std::max(accel_max2, ax * ax + az * az);
   }
+  max_accel_ = std::sqrt(accel_max2);
 }
 
 // The viscous coefficient K nu rho0 of (2.10). An optional artificial
@@ -105,56 +154,6 @@ void Simulation::correction_pass() {
 real Simulation::viscous_coefficient() const {
   const real nu = case_.fluid.nu + case_.numerics.artificial_viscosity * kernel_.h() * eos_.c0 / 8;
   return case_.numerics.viscosity_K * nu * eos_.rho0;
-}
-
-// Continuity (2.9) and momentum (2.10) with the corrected gradient.
-void Simulation::rates_pass() {
-  const std::size_t n = p_.size();
-  const real support2 = kernel_.support() * kernel_.support();
-  const real eta2 = 0.01 * kernel_.h() * kernel_.h();
-  const real visc = viscous_coefficient();
-  const Vec2 g = case_.gravity;
-  // Optional density diffusion (delta-SPH, Molteni & Colagrossi 2009) with
-  // the hydrostatic part removed (Fourtakas et al. 2019, Comput. Fluids 190):
-  // off by default, the thesis' scheme has none.
-  const real delta = case_.numerics.delta_sph * kernel_.h() * eos_.c0 * 2;
-  const real hydro = eos_.rho0 * -g.z / (eos_.c0 * eos_.c0);
-  real accel_max2 = 0;
-#pragma omp parallel for schedule(static) reduction(max : accel_max2)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != ParticleKind::fluid) continue;
-    const real xi = p_.x[i], zi = p_.z[i], ui = p_.u[i], wi = p_.w[i], rhoi = p_.rho[i];
-    const real pi_rho2 = p_.p[i] / (rhoi * rhoi);
-    const real b11 = p_.b11[i], b12 = p_.b12[i], b21 = p_.b21[i], b22 = p_.b22[i];
-    const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
-    real div = 0, fpx = 0, fpz = 0, fvx = 0, fvz = 0, diffusion = 0;
-    for (std::uint32_t a = 0; a < m; ++a) {
-      const std::uint32_t j = nb[a];
-      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-      if (r2 >= support2 || r2 == 0) continue;
-      const real r = std::sqrt(r2);
-      const real f = kernel_.derivative(r) / r;
-      const real gx = (b11 * dx + b12 * dz) * f, gz = (b21 * dx + b22 * dz) * f;  // B_i . grad_i W_ij
-      const real vj = p_.vol[j];
-      const real uij = ui - p_.u[j], wij = wi - p_.w[j];
-      div += vj * (uij * gx + wij * gz);
-      const real pres = vj * (pi_rho2 + p_.p[j] / (p_.rho[j] * p_.rho[j]));
-      fpx += pres * gx, fpz += pres * gz;
-      const real vis = vj * (uij * dx + wij * dz) / (r2 + eta2);
-      fvx += vis * gx, fvz += vis * gz;
-      if (delta > 0 && p_.kind[j] == ParticleKind::fluid) {
-        const real rho_t = (p_.rho[j] - rhoi) - hydro * dz;  // rho_j^H - rho_i^H = rho0 g (z_i - z_j) / c0^2
-        diffusion -= vj * rho_t * f;                          // (r_j - r_i) . grad_i W_ij / r^2 = -f
-      }
-    }
-    p_.drho[i] = rhoi * div + delta * diffusion;                 // (2.9)
-    const real ax = -rhoi * fpx + visc / rhoi * fvx + g.x;       // (2.10)
-    const real az = -rhoi * fpz + visc / rhoi * fvz + g.z;
-    p_.ax[i] = ax, p_.az[i] = az;
-    accel_max2 = std::max(accel_max2, ax * ax + az * az);
-  }
-  max_accel_ = std::sqrt(accel_max2);
 }
 
 }  // namespace wecopt

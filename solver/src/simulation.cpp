@@ -35,6 +35,7 @@ Simulation::Simulation(const Case& c)
   search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
                     case_.numerics.neighbour_skin * kernel_.support());
   search_.rebuild(p_);
+  update_fluid_weights();
   place_walls(0);
   place_bodies();
   evaluate();
@@ -74,6 +75,7 @@ void Simulation::build_particles() {
   scratch_a_.resize(n);
   scratch_b_.resize(n);
   scratch_c_.resize(n);
+  pressure_term_.resize(n);
 }
 
 void Simulation::place_walls(double t) {
@@ -89,11 +91,28 @@ void Simulation::place_walls(double t) {
   }
 }
 
+// The lists are checked before every sweep over them, not once per step, so
+// no pass ever misses a pair, and a rebuild (which sorts the particles and
+// carries every per-particle array along) never costs a second evaluation.
+void Simulation::refresh_neighbours() {
+  Stopwatch s(times_.search);
+  if (!search_.needs_rebuild(p_)) return;
+  search_.rebuild(p_);
+  update_fluid_weights();
+}
+
+void Simulation::update_fluid_weights() {
+  const std::size_t n = p_.size();
+  fluid_weight_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) fluid_weight_[i] = p_.kind[i] == ParticleKind::fluid ? 1 : 0;
+}
+
 void Simulation::evaluate() {
+  refresh_neighbours();
   { Stopwatch s(times_.state); equation_of_state_pass(); }
   { Stopwatch s(times_.volume); volume_pass(); }
-  { Stopwatch s(times_.correction); correction_pass(); }
-  { Stopwatch s(times_.rates); rates_pass(); }
+  { Stopwatch s(times_.rates); correction_and_rates_pass(); }
   { Stopwatch s(times_.rates); body_force_pass(); }
 }
 
@@ -101,7 +120,10 @@ void Simulation::equation_of_state_pass() {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (p_.kind[i] == ParticleKind::fluid) p_.p[i] = eos_.pressure(p_.rho[i]);
+    if (p_.kind[i] == ParticleKind::fluid) {
+      p_.p[i] = eos_.pressure(p_.rho[i]);
+      pressure_term_[i] = p_.p[i] / (p_.rho[i] * p_.rho[i]);  // p / rho^2 of (2.10), once per particle
+    }
 }
 
 double Simulation::next_dt() const {
@@ -113,13 +135,6 @@ double Simulation::next_dt() const {
 }
 
 void Simulation::advance() {
-  {
-    Stopwatch s(times_.search);
-    if (search_.needs_rebuild(p_)) {
-      search_.rebuild(p_);
-      evaluate();  // rates belong to particle indices: recompute after the sort
-    }
-  }
   dt_ = next_dt();
   if (step_ == 0) dt_first_ = dt_;
   if (dt_ < 1e-4 * dt_first_)
@@ -162,6 +177,7 @@ void Simulation::advance() {
     place_bodies();
   }
   damping_pass();
+  refresh_neighbours();
   const int every = case_.numerics.density_filter_interval;
   if (every > 0 && step_ % every == 0) {
     Stopwatch s(times_.filter);
@@ -188,6 +204,7 @@ void Simulation::mark_lost_and_check() {
     }
     if (p_.x[i] < lo.x || p_.x[i] > hi.x || p_.z[i] < lo.z || p_.z[i] > hi.z) {
       p_.kind[i] = ParticleKind::lost;
+      fluid_weight_[i] = 0;
       p_.u[i] = p_.w[i] = p_.ax[i] = p_.az[i] = p_.drho[i] = 0;
       ++newly_lost;
       continue;
@@ -275,8 +292,9 @@ void Simulation::load_state(std::istream& in) {
   if (!in) throw std::runtime_error("checkpoint is truncated");
   const std::size_t n = p_.x.size();
   p_.resize(n);
-  scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n);
+  scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
+  update_fluid_weights();
   place_walls(time_);
   place_bodies();
   evaluate();

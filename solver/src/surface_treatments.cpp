@@ -10,22 +10,23 @@ namespace wecopt {
 // neighbours included (wall densities carry the hydrostatic extrapolation).
 void Simulation::density_filter_pass() {
   const std::size_t n = p_.size();
-  const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
+  const real w0 = kernel_.value(0);
   auto& filtered = scratch_a_;
-#pragma omp parallel for schedule(static)
+  const real *x = p_.x.data(), *z = p_.z.data(), *rho = p_.rho.data();
+#pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     const real xi = p_.x[i], zi = p_.z[i];
     const std::uint32_t* nb = search_.list(i);
     const std::uint32_t m = search_.count(i);
     real sw = w0, srho = w0 * p_.rho[i];
+#pragma omp simd reduction(+ : sw, srho)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
-      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-      if (r2 >= support2) continue;
-      const real wij = kernel_.value(std::sqrt(r2));
+      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+      const real wij = kernel_.value(std::sqrt(r2));  // zero past the support
       sw += wij;
-      srho += wij * p_.rho[j];
+      srho += wij * rho[j];
     }
     filtered[i] = srho / sw;
   }
@@ -44,29 +45,34 @@ void Simulation::surface_pass() {
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
   const real eps = case_.numerics.vfs_epsilon, beta = case_.numerics.apd_beta;
   auto &sx = scratch_a_, &sz = scratch_b_, &kernel_sum = scratch_c_;
-#pragma omp parallel for schedule(static)
+  const real *x = p_.x.data(), *z = p_.z.data(), *u = p_.u.data(), *w = p_.w.data();
+  const real* fluid = fluid_weight_.data();
+  const ParticleKind* kind = p_.kind.data();
+  // Keeps 1 / r^3 finite for coincident particles, which add nothing.
+  const real min_r3 = std::pow(1e-6 * kernel_.h(), 3);
+#pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != ParticleKind::fluid) continue;
-    const real xi = p_.x[i], zi = p_.z[i], ui = p_.u[i], wi = p_.w[i];
+    if (kind[i] != ParticleKind::fluid) continue;
+    const real xi = x[i], zi = z[i], ui = u[i], wi = w[i];
     const std::uint32_t* nb = search_.list(i);
     const std::uint32_t m = search_.count(i);
-    real sw = w0, su = 0, sv = 0, sum_r = 0, shx = 0, shz = 0;
-    std::uint32_t inside = 0;
+    real sw = w0, su = 0, sv = 0, sum_r = 0, shx = 0, shz = 0, inside = 0;
+#pragma omp simd reduction(+ : sw, su, sv, sum_r, shx, shz, inside)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
-      const real dx = xi - p_.x[j], dz = zi - p_.z[j], r2 = dx * dx + dz * dz;
-      if (r2 >= support2 || r2 == 0) continue;
+      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+      const real in = r2 < support2 && r2 > 0 ? 1 : 0;
       const real r = std::sqrt(r2);
       // VFS averages over the fluid: a wall's velocity in the average would
       // act as a friction of 7.5 % per step and glue surface particles to it.
-      const real wij = p_.kind[j] == ParticleKind::fluid ? kernel_.value(r) : 0;
+      const real wij = fluid[j] * kernel_.value(r);
       sw += wij;
-      su += (ui - p_.u[j]) * wij;
-      sv += (wi - p_.w[j]) * wij;
-      sum_r += r;
-      const real inv_r3 = 1 / (r2 * r);
+      su += (ui - u[j]) * wij;
+      sv += (wi - w[j]) * wij;
+      sum_r += in * r;
+      const real inv_r3 = in / (r2 * r + min_r3);
       shx += dx * inv_r3, shz += dz * inv_r3;
-      ++inside;
+      inside += in;
     }
     p_.du[i] = su / sw;
     p_.dw[i] = sv / sw;

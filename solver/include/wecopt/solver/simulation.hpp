@@ -1,7 +1,8 @@
 #pragma once
 // One WCSPH simulation of the thesis' chapter 2 scheme. The time loop,
 // step by step:
-//   1. neighbour lists (rebuilt only when particles moved half the skin)
+//   1. neighbour lists (rebuilt only when particles moved half the skin,
+//      checked before every sweep over them)
 //   2. evaluate: equation of state, number-density volumes and wall
 //      pressure (Adami et al. 2012), CSPH correction, continuity and momentum
 //   3. predictor half step, walls moved, evaluate again, corrector; rigid
@@ -25,13 +26,10 @@ namespace wecopt {
 
 // Wall time spent in each pass of the time loop, in seconds.
 struct PassTimes {
-  double search = 0, state = 0, volume = 0, correction = 0, rates = 0, integrate = 0, filter = 0,
-         surface = 0, checks = 0;
-  static constexpr std::array<const char*, 9> names{"search", "state", "volume", "correction", "rates",
+  double search = 0, state = 0, volume = 0, rates = 0, integrate = 0, filter = 0, surface = 0, checks = 0;
+  static constexpr std::array<const char*, 8> names{"search", "state",  "volume",  "rates",
                                                     "integrate", "filter", "surface", "checks"};
-  std::array<double, 9> values() const {
-    return {search, state, volume, correction, rates, integrate, filter, surface, checks};
-  }
+  std::array<double, 8> values() const { return {search, state, volume, rates, integrate, filter, surface, checks}; }
 };
 
 class Simulation final : public SimulationView {
@@ -72,11 +70,14 @@ class Simulation final : public SimulationView {
  private:
   void build_particles();
   void place_walls(double t);
-  void evaluate();  // rates at the current state
+  void refresh_neighbours();  // rebuilds the lists when they may miss a pair
+  void update_fluid_weights();
+  void evaluate();            // rates at the current state
   void equation_of_state_pass();
   void volume_pass();
-  void correction_pass();
-  void rates_pass();
+  void correction_and_rates_pass();
+  template <bool WithDiffusion>
+  void correction_and_rates_sweep();
   void body_force_pass();  // body_coupling.cpp
   void place_bodies();     // body_coupling.cpp
   void build_bodies();     // body_coupling.cpp
@@ -95,6 +96,8 @@ class Simulation final : public SimulationView {
   ParticleSet p_;
   std::vector<RigidBody> bodies_;
   std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
+  std::vector<real> pressure_term_;  // p / rho^2, per particle, for the momentum pass
+  std::vector<real> fluid_weight_;   // 1 for a fluid particle, else 0: a select the loops can vectorise
   PassTimes times_;
   double time_ = 0, dt_ = 0, dt_first_ = 0;
   long step_ = 0;
