@@ -83,6 +83,7 @@ int sim_main(int argc, char** argv) {
     const Case c = load_case_file(case_path);
     ProgressLine line(c.name);
     options.on_progress = [&](const Progress& p) { line.update(p); };
+    options.on_warning = [&](const std::string& w) { std::fprintf(stderr, "\nwecopt sim: warning: %s\n", w.c_str()); };
     const auto summary = run_case(c, options);
     line.finish();
     std::printf("%s: %ld steps, %.3g s simulated in %.1f s wall, %.3g particle-steps/s, %d threads\n",

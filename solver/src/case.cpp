@@ -41,6 +41,10 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.cfl = r.number("cfl", 0.4, 0.01, 1.0);
   n.force_cfl = r.number("force_cfl", 0.25, 0.01, 1.0);
   n.c0 = r.optional_number("c0", 1e-3, 1e5);
+  n.c0_rule = r.string("c0_rule", "group_velocity", {"group_velocity", "flow_speed"});
+  n.max_flow_speed = r.optional_number("max_flow_speed", 1e-4, 1e4);
+  n.density_guard = r.string("density_guard", "warn", {"warn", "stop", "off"});
+  n.density_guard_limit = r.number("density_guard_limit", 0.01, 1e-4, 0.5);
   n.density_filter_interval = static_cast<int>(r.integer("density_filter_interval", 30, 0, 100000));
   n.vfs_epsilon = r.number("vfs_epsilon", 0.075, 0.0, 1.0);
   n.apd_beta = r.number("apd_beta", 0.04, 0.0, 1.0);
@@ -272,14 +276,17 @@ std::string canonical_hash(const nlohmann::json& canonical) {
 
 double speed_of_sound(const Case& c) {
   if (c.numerics.c0) return *c.numerics.c0;
-  if (c.max_group_velocity > 0) return 25 * c.max_group_velocity;
   double column = 0;
   for (const auto& f : c.fluid_regions) {
     double lo = inf, hi = -inf;
     for (auto p : f.polygon) lo = std::min(lo, p.z), hi = std::max(hi, p.z);
     column = std::max(column, hi - lo);
   }
-  return 10 * std::sqrt(std::abs(c.gravity.z) * column);
+  const double hydrostatic = std::sqrt(std::abs(c.gravity.z) * column);
+  if (c.numerics.c0_rule == "flow_speed")
+    return 10 * std::max(c.numerics.max_flow_speed.value_or(c.max_orbital_speed), hydrostatic);
+  if (c.max_group_velocity > 0) return 25 * c.max_group_velocity;
+  return 10 * hydrostatic;
 }
 
 }  // namespace wecopt

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/gauges.hpp"
@@ -128,6 +129,13 @@ nlohmann::json summarise(const RunState& s, double wall, long steps_this_run, in
           {"particle_steps_per_second", wall > 0 ? particle_steps / wall : 0.0},
           {"threads", threads},
           {"c0", s.sim.speed_of_sound()},
+          {"c0_rule", s.c.numerics.c0_rule},
+          {"density_guard",
+           {{"mode", s.c.numerics.density_guard},
+            {"limit", s.c.numerics.density_guard_limit},
+            {"peak_deviation", s.sim.peak_density_deviation()},
+            {"exceeded", s.sim.density_guard_tripped_at() >= 0},
+            {"first_exceeded_at", s.sim.density_guard_tripped_at()}}},
           {"smoothing_length", s.sim.smoothing_length()},
           {"bytes_per_particle", s.sim.bytes_per_particle()},
           {"neighbour_rebuilds", s.sim.neighbours().rebuilds()},
@@ -172,6 +180,7 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
   const auto t0 = Clock::now();
   auto last_progress = t0, last_checkpoint = t0;
   const long first_step = sim.steps();
+  bool warned_density = false;
   auto elapsed = [&](Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); };
   auto progress = [&] {
     if (!o.on_progress) return;
@@ -195,6 +204,16 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
       }
       sim.advance();
       sample_and_output(s);
+      if (!warned_density && c.numerics.density_guard == "warn" && sim.density_guard_tripped_at() >= 0) {
+        warned_density = true;
+        if (o.on_warning) {
+          std::ostringstream os;
+          os << "density varies by " << sim.density_deviation() << " (> numerics.density_guard_limit "
+             << c.numerics.density_guard_limit << ") at t = " << sim.time() << " s: c0 = " << sim.speed_of_sound()
+             << " m/s may be too low for this flow";
+          o.on_warning(os.str());
+        }
+      }
       if (elapsed(last_progress) >= o.progress_interval) {
         progress();
         last_progress = Clock::now();

@@ -103,12 +103,14 @@ void Simulation::correction_and_rates_sweep() {
     const real pi_rho2 = pr2[i];
     const std::uint32_t* nb = search_.list(i);
     const std::uint32_t m = search_.count(i);
-    // a: -alpha (symmetric); d: V u_ij (x) r_ij f; fp, fv: the pressure and
-    // viscous pair weights times V r_ij f. Pairs past the support add zero.
+    // a: -alpha (symmetric); d: V u_ij (x) r_ij f; m: the (2.10) pair
+    // weight -rho_i (p_i / rho_i^2 + p_j / rho_j^2) + (K nu rho0 / rho_i)
+    // u_ij . r_ij / (r^2 + eta^2) times V r_ij f. Pairs past the support add zero.
+    const real pressure_factor = -rhoi, viscous_factor = visc / rhoi;
     real axx = 0, axz = 0, azz = 0;
     real dux = 0, duz = 0, dwx = 0, dwz = 0;
-    real fpx = 0, fpz = 0, fvx = 0, fvz = 0, diffusion = 0;
-#pragma omp simd reduction(+ : axx, axz, azz, dux, duz, dwx, dwz, fpx, fpz, fvx, fvz, diffusion)
+    real mx = 0, mz = 0, diffusion = 0;
+#pragma omp simd reduction(+ : axx, axz, azz, dux, duz, dwx, dwz, mx, mz, diffusion)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
       const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
@@ -118,14 +120,11 @@ void Simulation::correction_and_rates_sweep() {
       axx += fx * dx, axz += fx * dz, azz += fz * dz;
       const real uij = ui - u[j], wij = wi - w[j];
       dux += uij * fx, duz += uij * fz, dwx += wij * fx, dwz += wij * fz;
-      const real pres = pi_rho2 + pr2[j];
-      fpx += pres * fx, fpz += pres * fz;
-      const real vis = (uij * dx + wij * dz) / (r2 + eta2);
-      fvx += vis * fx, fvz += vis * fz;
+      const real weight = pressure_factor * (pi_rho2 + pr2[j]) + viscous_factor * (uij * dx + wij * dz) / (r2 + eta2);
+      mx += weight * fx, mz += weight * fz;
       if constexpr (WithDiffusion) {
-        const real fluid_j = fluid[j];
         const real rho_t = (rho[j] - rhoi) - hydro * dz;  // rho_j^H - rho_i^H = rho0 g (z_i - z_j) / c0^2
-        diffusion -= fluid_j * vf * rho_t;                 // (r_j - r_i) . grad_i W_ij / r^2 = -f
+        diffusion -= fluid[j] * vf * rho_t;                // (r_j - r_i) . grad_i W_ij / r^2 = -f
       }
     }
     p_.free_surface[i] = p_.neighbours[i] < surface_count;
@@ -139,8 +138,8 @@ void Simulation::correction_and_rates_sweep() {
     // B . grad W = [b11 b12; b21 b22] (dx, dz) f, contracted with each sum.
     const real div = b11 * dux + b12 * duz + b21 * dwx + b22 * dwz;
     p_.drho[i] = rhoi * div + delta * diffusion;                                                    // (2.9)
-    const real ax = -rhoi * (b11 * fpx + b12 * fpz) + visc / rhoi * (b11 * fvx + b12 * fvz) + g.x;  // (2.10)
-    const real az = -rhoi * (b21 * fpx + b22 * fpz) + visc / rhoi * (b21 * fvx + b22 * fvz) + g.z;
+    const real ax = b11 * mx + b12 * mz + g.x;  // (2.10)
+    const real az = b21 * mx + b22 * mz + g.z;
     p_.ax[i] = ax, p_.az[i] = az;
     accel_max2 = std::max(accel_max2, ax * ax + az * az);
   }

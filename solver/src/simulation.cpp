@@ -195,7 +195,8 @@ void Simulation::mark_lost_and_check() {
   const real limit = case_.numerics.density_limit;
   std::size_t bad_density = 0, newly_lost = 0;
   long nan_at = -1;
-#pragma omp parallel for schedule(static) reduction(+ : bad_density, newly_lost) reduction(max : nan_at)
+  real deviation = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad_density, newly_lost) reduction(max : nan_at, deviation)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     if (!std::isfinite(p_.x[i] + p_.z[i] + p_.u[i] + p_.w[i] + p_.rho[i])) {
@@ -209,8 +210,12 @@ void Simulation::mark_lost_and_check() {
       ++newly_lost;
       continue;
     }
-    if (std::abs(p_.rho[i] / eos_.rho0 - 1) > limit) ++bad_density;
+    const real d = std::abs(p_.rho[i] / eos_.rho0 - 1);
+    deviation = std::max(deviation, d);
+    if (d > limit) ++bad_density;
   }
+  density_deviation_ = deviation;
+  peak_density_deviation_ = std::max(peak_density_deviation_, deviation);
   n_lost_ += newly_lost;
   n_fluid_ -= newly_lost;
   if (nan_at >= 0)
@@ -219,6 +224,17 @@ void Simulation::mark_lost_and_check() {
   const std::size_t fluid_total = n_fluid_ + n_lost_;
   if (n_lost_ > std::max<std::size_t>(10, fluid_total / 200))
     throw SimulationError(step_, time_, std::to_string(n_lost_) + " fluid particles left the domain");
+  const auto& nm = case_.numerics;
+  if (nm.density_guard != "off" && deviation > nm.density_guard_limit && density_guard_tripped_at_ < 0) {
+    density_guard_tripped_at_ = time_;
+    if (nm.density_guard == "stop") {
+      std::ostringstream os;
+      os << "max |rho / rho0 - 1| = " << deviation << " exceeds numerics.density_guard_limit = "
+         << nm.density_guard_limit << ": c0 = " << eos_.c0 << " m/s (c0_rule \"" << nm.c0_rule
+         << "\") is too low for this flow; raise numerics.max_flow_speed or set numerics.c0";
+      throw SimulationError(step_, time_, os.str());
+    }
+  }
   if (bad_density > std::max<std::size_t>(5, fluid_total / 100)) {
     std::ostringstream os;
     os << bad_density << " fluid particles have density outside rho0 (1 +/- " << limit

@@ -261,13 +261,20 @@ void read_waves_section(FieldReader& r, Case& c) {
     reach = std::max(reach, paddle_reach(c, p, t));
   }
 
+  // Linear crest orbital speed omega a coth(kd); for a sea, every
+  // component's at once (an upper bound).
+  const auto orbital = [&](double omega, double a, double k) { return omega * a / std::tanh(k * t.depth); };
   if (t.regular) {
     c.max_group_velocity = waves::group_velocity(t.wave.wave_number, t.depth, g);
     c.wave_celerity = waves::phase_celerity(t.wave.wave_number, t.depth, g);
+    c.max_orbital_speed = orbital(t.wave.omega, 0.5 * t.wave.height, t.wave.wave_number);
   } else {
     c.max_group_velocity = t.sea.max_group_velocity(g);
-    for (const auto& comp : t.sea.components)
+    c.max_orbital_speed = 0;
+    for (const auto& comp : t.sea.components) {
       c.wave_celerity = std::max(c.wave_celerity, waves::phase_celerity(comp.wave_number, t.depth, g));
+      c.max_orbital_speed += orbital(comp.omega, comp.amplitude, comp.wave_number);
+    }
   }
 
   nlohmann::json figures = t.figures;

@@ -46,6 +46,14 @@ struct Numerics {
   double cfl = 0.4;                 // (2.14)
   double force_cfl = 0.25;
   std::optional<double> c0;         // overrides the c0 rule
+  // "group_velocity": the thesis' 25 max c_g with waves; "flow_speed":
+  // 10 x the largest expected flow speed (speed_of_sound below).
+  std::string c0_rule = "group_velocity";
+  std::optional<double> max_flow_speed;  // m/s, for "flow_speed"; default from the case
+  // At run time: "warn" (recorded in the summary) or "stop" when
+  // max |rho / rho0 - 1| over the fluid exceeds density_guard_limit; "off".
+  std::string density_guard = "warn";
+  double density_guard_limit = 0.01;
   int density_filter_interval = 30; // Shepard filter (2.11), every N steps
   double vfs_epsilon = 0.075;       // (2.12), dimensionless
   double apd_beta = 0.04;           // (2.13)
@@ -94,6 +102,7 @@ struct Case {
   // group velocity for the c0 rule. Zero without waves.
   double wave_celerity = 0;
   double max_group_velocity = 0;
+  double max_orbital_speed = 0;  // linear theory, at the crest: the waves' flow speed
   std::vector<DampingZone> damping_zones;
   // Monitors added by sections (devices, wave analysis): each run makes
   // its own, so one Case can be run many times.
@@ -125,8 +134,13 @@ std::string canonical_hash(const nlohmann::json& canonical);
 // The same rounding, applied to a JSON value (used for the hash and stored).
 nlohmann::json round_numbers(const nlohmann::json& j, int significant_digits = 10);
 
-// The c0 rule: an explicit override, else 25 x the largest group velocity
-// with waves, else 10 sqrt(g H_max) with H_max the tallest water column.
+// The c0 rule: an explicit override; else, by numerics.c0_rule,
+//   group_velocity: 25 x the largest group velocity with waves (the thesis),
+//                   10 sqrt(g H_max) without (H_max the tallest water column);
+//   flow_speed:     10 max(U, sqrt(g H_max)), U = numerics.max_flow_speed or
+//                   the waves' crest orbital speed. The hydrostatic term keeps
+//                   rho g H_max / (rho0 c0^2), the still water's compression,
+//                   at 1 %, as 10 U keeps the dynamic part (U / c0)^2 there.
 double speed_of_sound(const Case& c);
 
 }  // namespace wecopt

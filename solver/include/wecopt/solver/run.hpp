@@ -28,6 +28,7 @@ struct RunOptions {
   std::string out_dir;
   int threads = 0;  // 0: OpenMP's default
   std::function<void(const Progress&)> on_progress;  // about twice a second
+  std::function<void(const std::string&)> on_warning;  // e.g. the density guard, once each
   double progress_interval = 0.5;                    // wall seconds
   const std::atomic<bool>* cancel = nullptr;         // set: stop within a step
   double checkpoint_interval = 300;                  // wall seconds; <= 0: never

@@ -61,6 +61,11 @@ class Simulation final : public SimulationView {
   std::size_t lost_count() const { return n_lost_; }
   double kinetic_energy() const;  // of the fluid, J per metre of width
   double max_density_deviation() const;  // max |rho / rho0 - 1| over the fluid
+  // The density guard (numerics.density_guard): the deviation at the last
+  // step, its peak over this run, and when it first passed the limit (-1: never).
+  double density_deviation() const { return density_deviation_; }
+  double peak_density_deviation() const { return peak_density_deviation_; }
+  double density_guard_tripped_at() const { return density_guard_tripped_at_; }
   std::size_t bytes_per_particle() const;
 
   // Restart state: particles, time, step. Monitors are saved by the runner.
@@ -103,6 +108,7 @@ class Simulation final : public SimulationView {
   long step_ = 0;
   double mean_neighbours_ = 0;
   double max_accel_ = 0;
+  double density_deviation_ = 0, peak_density_deviation_ = 0, density_guard_tripped_at_ = -1;
   std::size_t n_fluid_ = 0, n_lost_ = 0;
   real mass_ = 0;
 };
