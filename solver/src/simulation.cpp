@@ -262,7 +262,7 @@ double Simulation::max_density_deviation() const {
 }
 
 std::size_t Simulation::bytes_per_particle() const {
-  return p_.bytes_per_particle() + search_.bytes_per_particle() + 3 * sizeof(real);
+  return p_.bytes_per_particle() + search_.bytes_per_particle() + 5 * sizeof(real);  // 3 scratch, p / rho^2, fluid weight
 }
 
 namespace {

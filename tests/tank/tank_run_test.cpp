@@ -59,14 +59,16 @@ GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
 
 }  // namespace
 
-TEST(TankRun, RegularWaveHasThePaddleFrequencyAndAboutTheTargetHeight) {
+// The same regular-wave run under either c0 rule (issue 10), same bands.
+void check_regular_wave(const std::string& c0_rule) {
   const double height = 0.05, period = 0.6;
   TankShape s;
   s.end_time = 8 * period;
   auto j = flap_tank_json(s, {{"regular", {{"height", height}, {"period", period}}},
                               // 4 per height: coarse on purpose, to fit CI (the default 8 is for studies)
                               {"min_particles_per_height", 4}});
-  const auto r = run_tank(j, "wecopt_tank_regular");
+  j["numerics"]["c0_rule"] = c0_rule;
+  const auto r = run_tank(j, "wecopt_tank_regular_" + c0_rule);
   const auto wave = waves::RegularWave::from_period(height, period, s.depth);
   waves::AnalysisOptions o;
   // Arrival at the gauge at the group velocity, plus two periods for the ramp.
@@ -80,6 +82,14 @@ TEST(TankRun, RegularWaveHasThePaddleFrequencyAndAboutTheTargetHeight) {
   EXPECT_GT(h / height, 0.6);
   EXPECT_LT(h / height, 1.4);
 }
+
+TEST(TankRun, RegularWaveHasThePaddleFrequencyAndAboutTheTargetHeight) { check_regular_wave("group_velocity"); }
+
+// In this deep tank (d = 0.25 m, kd = 2.8) 25 c_g = 11.7 m/s is below
+// 10 sqrt(g d) = 15.7 m/s: the flow-speed rule is the stiffer one here
+// (the orbital speed, 0.26 m/s, does not decide), and the wave must come
+// out within the same bands.
+TEST(TankRun, RegularWaveUnderTheFlowSpeedC0Rule) { check_regular_wave("flow_speed"); }
 
 TEST(TankRun, JonswapSeaPeaksAtItsPeakFrequency) {
   const double fp = 1.0, hm0 = 0.06;
