@@ -114,6 +114,7 @@ int sim_main(int argc, char** argv) {
       line.update(p);
       if (!progress_file.empty()) write_progress_file(progress_file, p);
     };
+    options.on_warning = [&](const std::string& w) { std::fprintf(stderr, "\nwecopt sim: warning: %s\n", w.c_str()); };
     const auto summary = run_case(c, options);
     line.finish();
     std::printf("%s: %ld steps, %.3g s simulated in %.1f s wall, %.3g particle-steps/s, %d threads\n",

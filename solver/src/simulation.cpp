@@ -35,6 +35,7 @@ Simulation::Simulation(const Case& c)
   search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
                     case_.numerics.neighbour_skin * kernel_.support());
   search_.rebuild(p_);
+  update_fluid_weights();
   place_walls(0);
   place_bodies();
   evaluate();
@@ -74,6 +75,7 @@ void Simulation::build_particles() {
   scratch_a_.resize(n);
   scratch_b_.resize(n);
   scratch_c_.resize(n);
+  pressure_term_.resize(n);
 }
 
 void Simulation::place_walls(double t) {
@@ -89,11 +91,28 @@ void Simulation::place_walls(double t) {
   }
 }
 
+// The lists are checked before every sweep over them, not once per step, so
+// no pass ever misses a pair, and a rebuild (which sorts the particles and
+// carries every per-particle array along) never costs a second evaluation.
+void Simulation::refresh_neighbours() {
+  Stopwatch s(times_.search);
+  if (!search_.needs_rebuild(p_)) return;
+  search_.rebuild(p_);
+  update_fluid_weights();
+}
+
+void Simulation::update_fluid_weights() {
+  const std::size_t n = p_.size();
+  fluid_weight_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) fluid_weight_[i] = p_.kind[i] == ParticleKind::fluid ? 1 : 0;
+}
+
 void Simulation::evaluate() {
+  refresh_neighbours();
   { Stopwatch s(times_.state); equation_of_state_pass(); }
   { Stopwatch s(times_.volume); volume_pass(); }
-  { Stopwatch s(times_.correction); correction_pass(); }
-  { Stopwatch s(times_.rates); rates_pass(); }
+  { Stopwatch s(times_.rates); correction_and_rates_pass(); }
   { Stopwatch s(times_.rates); body_force_pass(); }
 }
 
@@ -101,7 +120,10 @@ void Simulation::equation_of_state_pass() {
   const std::size_t n = p_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (p_.kind[i] == ParticleKind::fluid) p_.p[i] = eos_.pressure(p_.rho[i]);
+    if (p_.kind[i] == ParticleKind::fluid) {
+      p_.p[i] = eos_.pressure(p_.rho[i]);
+      pressure_term_[i] = p_.p[i] / (p_.rho[i] * p_.rho[i]);  // p / rho^2 of (2.10), once per particle
+    }
 }
 
 double Simulation::next_dt() const {
@@ -113,13 +135,6 @@ double Simulation::next_dt() const {
 }
 
 void Simulation::advance() {
-  {
-    Stopwatch s(times_.search);
-    if (search_.needs_rebuild(p_)) {
-      search_.rebuild(p_);
-      evaluate();  // rates belong to particle indices: recompute after the sort
-    }
-  }
   dt_ = next_dt();
   if (step_ == 0) dt_first_ = dt_;
   if (dt_ < 1e-4 * dt_first_)
@@ -162,6 +177,7 @@ void Simulation::advance() {
     place_bodies();
   }
   damping_pass();
+  refresh_neighbours();
   const int every = case_.numerics.density_filter_interval;
   if (every > 0 && step_ % every == 0) {
     Stopwatch s(times_.filter);
@@ -179,7 +195,8 @@ void Simulation::mark_lost_and_check() {
   const real limit = case_.numerics.density_limit;
   std::size_t bad_density = 0, newly_lost = 0;
   long nan_at = -1;
-#pragma omp parallel for schedule(static) reduction(+ : bad_density, newly_lost) reduction(max : nan_at)
+  real deviation = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad_density, newly_lost) reduction(max : nan_at, deviation)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     if (!std::isfinite(p_.x[i] + p_.z[i] + p_.u[i] + p_.w[i] + p_.rho[i])) {
@@ -188,12 +205,17 @@ void Simulation::mark_lost_and_check() {
     }
     if (p_.x[i] < lo.x || p_.x[i] > hi.x || p_.z[i] < lo.z || p_.z[i] > hi.z) {
       p_.kind[i] = ParticleKind::lost;
+      fluid_weight_[i] = 0;
       p_.u[i] = p_.w[i] = p_.ax[i] = p_.az[i] = p_.drho[i] = 0;
       ++newly_lost;
       continue;
     }
-    if (std::abs(p_.rho[i] / eos_.rho0 - 1) > limit) ++bad_density;
+    const real d = std::abs(p_.rho[i] / eos_.rho0 - 1);
+    deviation = std::max(deviation, d);
+    if (d > limit) ++bad_density;
   }
+  density_deviation_ = deviation;
+  peak_density_deviation_ = std::max(peak_density_deviation_, deviation);
   n_lost_ += newly_lost;
   n_fluid_ -= newly_lost;
   if (nan_at >= 0)
@@ -202,6 +224,17 @@ void Simulation::mark_lost_and_check() {
   const std::size_t fluid_total = n_fluid_ + n_lost_;
   if (n_lost_ > std::max<std::size_t>(10, fluid_total / 200))
     throw SimulationError(step_, time_, std::to_string(n_lost_) + " fluid particles left the domain");
+  const auto& nm = case_.numerics;
+  if (nm.density_guard != "off" && deviation > nm.density_guard_limit && density_guard_tripped_at_ < 0) {
+    density_guard_tripped_at_ = time_;
+    if (nm.density_guard == "stop") {
+      std::ostringstream os;
+      os << "max |rho / rho0 - 1| = " << deviation << " exceeds numerics.density_guard_limit = "
+         << nm.density_guard_limit << ": c0 = " << eos_.c0 << " m/s (c0_rule \"" << nm.c0_rule
+         << "\") is too low for this flow; raise numerics.max_flow_speed or set numerics.c0";
+      throw SimulationError(step_, time_, os.str());
+    }
+  }
   if (bad_density > std::max<std::size_t>(5, fluid_total / 100)) {
     std::ostringstream os;
     os << bad_density << " fluid particles have density outside rho0 (1 +/- " << limit
@@ -229,7 +262,7 @@ double Simulation::max_density_deviation() const {
 }
 
 std::size_t Simulation::bytes_per_particle() const {
-  return p_.bytes_per_particle() + search_.bytes_per_particle() + 3 * sizeof(real);
+  return p_.bytes_per_particle() + search_.bytes_per_particle() + 5 * sizeof(real);  // 3 scratch, p / rho^2, fluid weight
 }
 
 namespace {
@@ -275,8 +308,9 @@ void Simulation::load_state(std::istream& in) {
   if (!in) throw std::runtime_error("checkpoint is truncated");
   const std::size_t n = p_.x.size();
   p_.resize(n);
-  scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n);
+  scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
+  update_fluid_weights();
   place_walls(time_);
   place_bodies();
   evaluate();
