@@ -65,6 +65,13 @@ void Store::touch_study(std::int64_t study_id, std::int64_t stamp) {
       .run();
 }
 
+void Store::touch_study_of_case(std::int64_t case_id, std::int64_t stamp) {
+  Statement(*writer_, "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
+      .bind(1, stamp)
+      .bind(2, case_id)
+      .run();
+}
+
 bool Store::answer_from_cache(std::int64_t case_id, const std::string& hash, std::int64_t stamp) {
   Statement find(*writer_,
                  "SELECT id, wall_seconds FROM cases WHERE case_hash = ? AND solver_version = ? "

@@ -152,11 +152,7 @@ void Store::record_progress(std::int64_t case_id, double sim_time) {
       .bind(3, stamp)
       .bind(4, case_id)
       .run();
-  Statement(*writer_,
-            "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
-      .bind(1, stamp)
-      .bind(2, case_id)
-      .run();
+  touch_study_of_case(case_id, stamp);
   t.commit();
 }
 
@@ -316,11 +312,7 @@ void Store::record_job(std::int64_t case_id, const std::string& job_id, const st
       .bind(5, stamp)
       .bind(6, case_id)
       .run();
-  Statement(*writer_,
-            "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
-      .bind(1, stamp)
-      .bind(2, case_id)
-      .run();
+  touch_study_of_case(case_id, stamp);
   t.commit();
 }
 
@@ -339,11 +331,7 @@ void Store::record_job_state(std::int64_t case_id, const std::string& state,
       .bind(3, stamp)
       .bind(4, case_id)
       .run();
-  Statement(*writer_,
-            "UPDATE studies SET updated_at = ? WHERE id = (SELECT study_id FROM cases WHERE id = ?)")
-      .bind(1, stamp)
-      .bind(2, case_id)
-      .run();
+  touch_study_of_case(case_id, stamp);
   t.commit();
 }
 

@@ -111,6 +111,7 @@ class Store {
   ReaderLease reader();
   std::int64_t next_stamp();  // inside a write transaction
   void touch_study(std::int64_t study_id, std::int64_t stamp);
+  void touch_study_of_case(std::int64_t case_id, std::int64_t stamp);
   std::vector<std::int64_t> cancel_in_transaction(std::int64_t study_id, std::int64_t stamp);
   std::int64_t insert_case(std::int64_t study_id, int position, const NewCase& c,
                            double now, std::int64_t stamp);
