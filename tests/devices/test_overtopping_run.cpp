@@ -22,7 +22,7 @@
 // case) and for a crest only 1 dx high; the upper end a factor 5 for
 // splashing over a crest 1 dx high and for the reflected wave from the
 // ramp, which the flap returns undamped, adding to the incident one. With
-// the paddle still (no waves section: the flap stays at rest), what
+// the paddle still (a fixed wall, no waves section), what
 // crosses the crest is the start-up settling alone: it must stay below the
 // band's lower end (a separate test, so the two runs go in parallel).
 //
@@ -55,10 +55,13 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
   nlohmann::json device = {{"depth", d},           {"bed_slope", 0.0},    {"slope_start_x", 0.5},
                            {"slope_end_x", 1.0},   {"alpha", 45},         {"crest_width", 0.06},
                            {"flume_length", 2.1},  {"wave", {{"H", H}, {"T", T}}},
-                           {"analysis", {{"start", 3.0}}},
-                           {"paddle", {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}}}};
+                           {"analysis", {{"start", 3.0}}}};
   auto j = overtopping_case_json(ci_dx, device, 5.0);
-  if (waves_on) j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
+  // The control's paddle is a fixed wall: a flap no waves section drives is refused.
+  if (waves_on) {
+    j["device"]["paddle"] = {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}};
+    j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
+  }
   j["sample_interval"] = 0.02;
   const std::string dir = (std::filesystem::temp_directory_path() / name).string();
   std::filesystem::remove_all(dir);
