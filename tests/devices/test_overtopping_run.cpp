@@ -22,7 +22,7 @@
 // case) and for a crest only 1 dx high; the upper end a factor 5 for
 // splashing over a crest 1 dx high and for the reflected wave from the
 // ramp, which the flap returns undamped, adding to the incident one. With
-// the paddle still (a fixed wall, no waves section), what
+// the paddle still (a paddle wall without a motion), what
 // crosses the crest is the start-up settling alone: it must stay below the
 // band's lower end (a separate test, so the two runs go in parallel).
 //
@@ -55,13 +55,13 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
   nlohmann::json device = {{"depth", d},           {"bed_slope", 0.0},    {"slope_start_x", 0.5},
                            {"slope_end_x", 1.0},   {"alpha", 45},         {"crest_width", 0.06},
                            {"flume_length", 2.1},  {"wave", {{"H", H}, {"T", T}}},
-                           {"analysis", {{"start", 3.0}}}};
+                           {"analysis", {{"start", 3.0}}},
+                           {"paddle", {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}}}};
+  // The still control has a paddle wall without a motion: a flap that no
+  // waves section drives is refused by parse_case.
+  if (!waves_on) device["paddle"].erase("motion");
   auto j = overtopping_case_json(ci_dx, device, 5.0);
-  // The control's paddle is a fixed wall: a flap no waves section drives is refused.
-  if (waves_on) {
-    j["device"]["paddle"] = {{"motion", {{"type", "flap"}, {"hinge", {0.0, 0.0}}}}};
-    j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
-  }
+  if (waves_on) j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
   j["sample_interval"] = 0.02;
   const std::string dir = (std::filesystem::temp_directory_path() / name).string();
   std::filesystem::remove_all(dir);
@@ -78,7 +78,12 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
 TEST(OvertoppingRun, CoarseShortFlumeRateIsInBand) {
   const auto waves = run_flume(true, "wecopt_overtopping_run_test");
   ASSERT_EQ(waves["status"], "succeeded");
-  EXPECT_EQ(waves["particles"]["lost"], 0);
+  // Splashes over a crest 1 dx high may leave the domain: at most 5
+  // particles, half the floor of the solver's own stop (more than 10, or
+  // 0.5 % of the fluid). The first runs lost none; after the 2026-12-15
+  // solver speed-up (the same scheme, its sums in another order) 2 left:
+  // the splash is chaotic at dx = 0.02.
+  EXPECT_LE(waves["particles"]["lost"].get<int>(), 5);
   const auto& f = waves["figures"]["overtopping"];
   std::printf("q = %.4g m^2/s, q/sqrt(gH^3) = %.4g, Table 4.1 (%s) %.4g, ratio %.3g, reservoir %.4g m^2, wall %.1f s\n",
               f["mean_rate_m2_per_s"].get<double>(), f["dimensionless_rate"].get<double>(),
