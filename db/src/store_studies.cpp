@@ -93,9 +93,14 @@ void Store::save_study_outcome(std::int64_t id, const nlohmann::json& outcome,
                                const std::string& driver_state) {
   std::lock_guard lock(write_mutex_);
   Transaction t(*writer_, Transaction::Mode::write);
+  // A cancelled study reads 'cancelled' only once its driver has stopped:
+  // while the engine still tells it the cases the cancel ended, an
+  // intermediate save stays 'running', or a reader would take a history
+  // that is still missing those cases for the final one.
   Statement(*writer_,
-            "UPDATE studies SET outcome = ?, updated_at = ?, driver_state = CASE "
-            "WHEN cancelled_at IS NOT NULL THEN 'cancelled' ELSE ? END WHERE id = ?")
+            "UPDATE studies SET outcome = ?1, updated_at = ?2, driver_state = CASE "
+            "WHEN ?3 = 'running' THEN 'running' WHEN cancelled_at IS NOT NULL THEN 'cancelled' ELSE ?3 END "
+            "WHERE id = ?4")
       .bind(1, outcome.dump())
       .bind(2, next_stamp())
       .bind(3, driver_state)
