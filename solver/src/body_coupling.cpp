@@ -39,7 +39,7 @@ void Simulation::place_bodies() {
 }
 
 // The load on a body is minus the sum of the forces its particles exert on
-// the fluid, each pair term taken exactly as rates_pass gives it to the
+// the fluid, each pair term taken exactly as correction_and_rates_pass gives it to the
 // fluid particle (pressure and viscous parts of (2.10), with the fluid
 // particle's CSPH matrix). Action equals reaction pair by pair, so the
 // fluid and the bodies exchange momentum without loss; the alternative, the
