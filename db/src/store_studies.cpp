@@ -112,11 +112,22 @@ void Store::save_study_outcome(std::int64_t id, const nlohmann::json& outcome,
 std::vector<std::int64_t> Store::unfinished_driven_studies() {
   auto lease = reader();
   Statement s(*lease,
-              "SELECT id FROM studies WHERE driver_state = 'running' AND cancelled_at IS NULL "
-              "AND deleted_at IS NULL ORDER BY id");
+              "SELECT id FROM studies WHERE driver_state = 'running' AND deleted_at IS NULL ORDER BY id");
   std::vector<std::int64_t> ids;
   while (s.step()) ids.push_back(s.integer(0));
   return ids;
+}
+
+void Store::close_cancelled_study(std::int64_t id) {
+  std::lock_guard lock(write_mutex_);
+  Transaction t(*writer_, Transaction::Mode::write);
+  Statement(*writer_,
+            "UPDATE studies SET driver_state = 'cancelled', updated_at = ? "
+            "WHERE id = ? AND driver_state = 'running' AND cancelled_at IS NOT NULL")
+      .bind(1, next_stamp())
+      .bind(2, id)
+      .run();
+  t.commit();
 }
 
 std::optional<StudyRecord> Store::study(std::int64_t id) {
@@ -162,9 +173,9 @@ StudyPage Store::list_studies(const StudyQuery& q) {
 
 std::vector<std::int64_t> Store::cancel_in_transaction(std::int64_t id, std::int64_t stamp) {
   const double now = unix_now();
-  Statement(*writer_,
-            "UPDATE studies SET cancelled_at = IFNULL(cancelled_at, ?), driver_state = CASE "
-            "WHEN driver_state = 'running' THEN 'cancelled' ELSE driver_state END WHERE id = ?")
+  // driver_state stays: the driver still has to record the cases this
+  // cancel ends, and its final save is what says 'cancelled'.
+  Statement(*writer_, "UPDATE studies SET cancelled_at = IFNULL(cancelled_at, ?) WHERE id = ?")
       .bind(1, now)
       .bind(2, id)
       .run();
@@ -209,7 +220,9 @@ DeleteResult Store::delete_study(std::int64_t id) {
   // Deleting cancels: queued cases never start, running ones are stopped.
   const std::int64_t stamp = next_stamp();
   result.running = cancel_in_transaction(id, stamp);
-  Statement(*writer_, "UPDATE studies SET deleted_at = ? WHERE id = ?")
+  Statement(*writer_,
+            "UPDATE studies SET deleted_at = ?, driver_state = CASE "
+            "WHEN driver_state = 'running' THEN 'cancelled' ELSE driver_state END WHERE id = ?")
       .bind(1, unix_now())
       .bind(2, id)
       .run();

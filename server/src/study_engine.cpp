@@ -80,8 +80,15 @@ int StudyEngine::resume_unfinished() {
 
 bool StudyEngine::resume(std::int64_t study_id) {
   auto s = store_.study(study_id);
-  if (!s || s->driver_state != "running" || s->cancelled_at || s->deleted_at) return false;
+  if (!s || s->driver_state != "running" || s->deleted_at) return false;
   if (driving(study_id)) return true;
+  if (s->cancelled_at) {
+    // Cancelled while no engine drove it: a fresh driver would not replay
+    // the cases (a cancelled driver asks for none) and would save an empty
+    // history over the stored one.
+    store_.close_cancelled_study(study_id);
+    return false;
+  }
   try {
     activate(study_id, s->spec, true);
   } catch (const std::exception& e) {

@@ -150,6 +150,33 @@ TEST(StoreStudies, CancelStopsQueuedCasesAndReportsRunningOnes) {
   EXPECT_FALSE(s.cancel_study(999));
 }
 
+// The driver, not the cancel, says a driven study is done: its final save
+// carries the cases the cancel ended. One cancelled while no engine drove
+// it is closed at start-up with its stored history kept.
+TEST(StoreStudies, ADrivenStudyReadsCancelledOnlyWhenItsDriverSaysSo) {
+  test::TempDb tmp;
+  Store s(tmp.path(), "v1");
+  NewStudy driven = make_study("driven", {});
+  driven.driven = true;
+  const auto id = s.create_study(driven).study_id;
+  s.save_study_outcome(id, {{"history", {1, 2}}}, "running");
+  ASSERT_TRUE(s.cancel_study(id));
+  EXPECT_EQ(s.study(id)->state, "cancelled");
+  EXPECT_EQ(s.study(id)->driver_state, "running");
+  EXPECT_EQ(s.unfinished_driven_studies(), std::vector<std::int64_t>{id});
+  s.save_study_outcome(id, {{"history", {1, 2, 3}}}, "running");
+  EXPECT_EQ(s.study(id)->driver_state, "running");
+  s.close_cancelled_study(id);
+  EXPECT_EQ(s.study(id)->driver_state, "cancelled");
+  EXPECT_EQ(s.study(id)->outcome["history"].size(), 3u);
+  EXPECT_TRUE(s.unfinished_driven_studies().empty());
+
+  const auto other = s.create_study(make_study("driven too", {})).study_id;
+  EXPECT_FALSE(s.study(other)->driver_state);
+  s.close_cancelled_study(other);  // not cancelled, not driven: untouched
+  EXPECT_FALSE(s.study(other)->driver_state);
+}
+
 TEST(StoreStudies, DeleteIsIdempotentAndHidesTheStudy) {
   test::TempDb tmp;
   Store s(tmp.path(), "v1");

@@ -53,11 +53,16 @@ class Store {
   DeleteResult delete_study(std::int64_t id);
 
   // Studies the study engine drives. Saving the outcome stamps the study;
-  // a cancelled study keeps "cancelled" whatever state is saved after.
+  // a cancelled study's driver_state turns 'cancelled' with the driver's
+  // final save, not with the cancel itself.
   void save_study_outcome(std::int64_t id, const nlohmann::json& outcome,
                           const std::string& driver_state);
-  // Driven studies to resume at start-up: still running, not cancelled or deleted.
+  // Driven studies whose driver has not finished, cancelled ones included:
+  // to resume, or to close, at start-up.
   std::vector<std::int64_t> unfinished_driven_studies();
+  // A study cancelled while no engine drove it: its stored outcome stays,
+  // its driver_state says 'cancelled'.
+  void close_cancelled_study(std::int64_t id);
 
   // Cases.
   std::optional<CaseRecord> case_by_id(std::int64_t id);
