@@ -15,7 +15,8 @@ target_compile_definitions(wecopt_server PRIVATE
 # The OWC and overtopping study devices build their cases for the devices
 # module's "device" section, so they come with it.
 if(TARGET wecopt_devices)
-  target_sources(wecopt_server PRIVATE src/devices/owc_device.cpp src/devices/overtopping_device.cpp)
+  target_sources(wecopt_server PRIVATE src/devices/owc_device.cpp src/devices/overtopping_device.cpp
+                                     src/devices/point_absorber_device.cpp)
   target_link_libraries(wecopt_server PUBLIC wecopt_devices)
   target_compile_definitions(wecopt_server PRIVATE WECOPT_HAVE_DEVICES)
 endif()

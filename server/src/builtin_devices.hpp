@@ -11,6 +11,8 @@ DeviceBuilder still_tank_device();
 // The devices module's tanks (devices/*.cpp), built with it.
 DeviceBuilder owc_device();
 DeviceBuilder overtopping_device();
+// The section 6.2.2 heaving buoy with a PTO damper (b_PTO).
+DeviceBuilder point_absorber_device();
 #endif
 
 }  // namespace wecopt::server

@@ -26,6 +26,7 @@ Registry& registry() {
     register_wave_tank();         // and the flap and "waves" section that drive them
     builtin.push_back(owc_device());
     builtin.push_back(overtopping_device());
+    builtin.push_back(point_absorber_device());
 #endif
     for (DeviceBuilder d : builtin) {
       const std::string kind = d.kind;

@@ -51,7 +51,7 @@ std::size_t cases_needed(const opt::StudySpec& spec) {
 // its "wave" from the sea states. Empty: the builder's own doing.
 std::string study_field(const std::string& case_field) {
   auto starts = [&](const char* p) { return case_field.rfind(p, 0) == 0; };
-  if (starts("/fixed") || starts("/sea_states")) return case_field;
+  if (starts("/fixed") || starts("/sea_states") || starts("/resolution")) return case_field;
   if (starts("/device/wave")) return "/sea_states";
   if (starts("/device/") && !starts("/device/kind")) return "/fixed/" + case_field.substr(8);
   return "";

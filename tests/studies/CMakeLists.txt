@@ -6,7 +6,7 @@ if(NOT TARGET wecopt_server OR NOT TARGET wecopt_test_serve)
 endif()
 add_executable(wecopt_studies_tests
   study_files_test.cpp study_validation_test.cpp engine_service_test.cpp
-  resume_test.cpp cli_run_test.cpp)
+  resume_test.cpp cli_run_test.cpp point_absorber_study_test.cpp)
 target_include_directories(wecopt_studies_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/server)
 target_link_libraries(wecopt_studies_tests PRIVATE wecopt_server GTest::gtest_main)
 target_compile_definitions(wecopt_studies_tests PRIVATE

@@ -31,7 +31,8 @@ TEST(StudyFiles, EveryShippedStudyParses) {
   // The thesis' studies (issue 7): the test fails if one goes missing.
   for (const char* f : {"owc_table_5_2_grid.json", "owc_table_5_3_chamfers.json", "owc_table_5_4.json",
                         "overtopping_slope_sweep.json", "owc_surrogate_T6.json", "owc_surrogate_T8.json",
-                        "owc_surrogate_T10.json", "tank_depth_grid.json"})
+                        "owc_surrogate_T10.json", "tank_depth_grid.json", "point_absorber_bpto_sweep.json",
+                        "point_absorber_bpto_optimisation.json"})
     EXPECT_TRUE(names.count(f)) << f << " is missing from studies/";
 }
 
