@@ -35,6 +35,7 @@
 // the thesis' scheme and the ramp at 1.0 m the wave at the ramp is 0.10 m
 // (partly standing) and it overtops, with no particle lost. The band was
 // not changed.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,7 +64,7 @@ nlohmann::json run_flume(bool waves_on, const std::string& name) {
   auto j = overtopping_case_json(ci_dx, device, 5.0);
   if (waves_on) j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 4}};
   j["sample_interval"] = 0.02;
-  const std::string dir = (std::filesystem::temp_directory_path() / name).string();
+  const std::string dir = (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.out_dir = dir;

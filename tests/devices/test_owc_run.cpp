@@ -26,6 +26,7 @@
 //    turning over the ~4 m lip give |omega| ~ 0.1-1 /s, times sqrt(lambda/g)
 //    = 2.69 s; wide because d/10 is noisy (the thesis reports 64 with a
 //    region mean it does not define further).
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ TEST(OwcRun, CoarseShortTankFiguresAreInBand) {
   j["waves"] = {{"regular", {{"height", H}, {"period", T}}}, {"min_particles_per_height", 2}};
   j["sample_interval"] = 0.05;
   const Case c = parse_device_case(j);
-  const std::string dir = (std::filesystem::temp_directory_path() / "wecopt_owc_run_test").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("wecopt_owc_run_test_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.out_dir = dir;

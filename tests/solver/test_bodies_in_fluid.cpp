@@ -1,5 +1,6 @@
 // Rigid bodies coupled to the fluid: Archimedes, the hinge, momentum
 // exchange, and the PTO power of a small point absorber. Coarse and short.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -189,7 +190,7 @@ json run_absorber(double damping, const std::string& dir) {
 
 TEST(BodiesInFluid, DampedAbsorberTakesPositiveFinitePowerFromWaves) {
   const double b = 50;
-  const std::string dir = (std::filesystem::temp_directory_path() / "wecopt_absorber_b50").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("wecopt_absorber_b50_" + std::to_string(::getpid()))).string();
   const json summary = run_absorber(b, dir);
   ASSERT_EQ(summary["status"], "succeeded");
   const json& f = summary["figures"]["buoy"];
@@ -209,7 +210,7 @@ TEST(BodiesInFluid, DampedAbsorberTakesPositiveFinitePowerFromWaves) {
 }
 
 TEST(BodiesInFluid, UndampedAbsorberTakesExactlyZeroPower) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "wecopt_absorber_b0").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("wecopt_absorber_b0_" + std::to_string(::getpid()))).string();
   const json summary = run_absorber(0, dir);
   const json& f = summary["figures"]["buoy"];
   EXPECT_GT(f["heave_amplitude"].get<double>(), 0.003);  // it moves

@@ -2,6 +2,7 @@
 // Expected, by hand: a 0.4 m column gives sqrt(g d) = 1.981 m/s; the
 // thesis' rule with a wave of c_g = 0.9 m/s gives 25 x 0.9 = 22.5 m/s; the
 // flow-speed rule gives 10 max(U, sqrt(g d)).
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,7 +61,7 @@ TEST(SpeedOfSound, UnknownRuleAndGuardAreRefusedByName) {
 // g d / c0^2 = 3 %, over the 1 % guard and under the 10 % instability limit.
 RunOptions short_run(const std::string& name) {
   RunOptions o;
-  o.out_dir = (std::filesystem::temp_directory_path() / name).string();
+  o.out_dir = (std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(o.out_dir);
   o.checkpoint_interval = 0;
   o.max_steps = 20;

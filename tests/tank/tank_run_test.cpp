@@ -18,6 +18,7 @@
 //   few peak periods is one noisy realisation. Hm0 within [0.5, 1.5] of
 //   the sea's: the same dissipation and reflection as above, at 3
 //   particles per Hm0.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -42,7 +43,7 @@ struct GaugeRecord {
 GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
   register_wave_tank();
   const Case c = parse_case(j);
-  const auto dir = std::filesystem::temp_directory_path() / dir_name;
+  const auto dir = std::filesystem::temp_directory_path() / (dir_name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.out_dir = dir.string();
