@@ -59,11 +59,11 @@ def point_absorber(b_pto):
 
 def roll_decay(dx):
     # Section 6.2.3: a 4 m tank of 0.9 m water, the box's centre (its hinge and
-    # centre of gravity) at the still-water level in the middle. The sponge
-    # layers at both ends need the damping zones of the waves section, which
-    # asks for a paddle: without them the radiated waves (c_g about 0.7 m/s)
-    # return from the end walls after about 5.5 s, past end_time.
-    L, d = 4.0, 0.9
+    # centre of gravity) at the still-water level in the middle, sponge layers
+    # at both ends (their length is in Fig. 6.7, not in the text: 1 m each,
+    # 0.75 of the 1.34 m deep-water wavelength at the 0.926 s roll period),
+    # growing toward the end walls.
+    L, d, sponge = 4.0, 0.9, 1.0
     return {
         "name": f"roll_decay_dx{dx:.3f}",
         "dx": dx, "end_time": 5.0, "output_interval": 0.25, "sample_interval": 0.005,
@@ -76,6 +76,7 @@ def roll_decay(dx):
             "analysis": {"from_time": 0.0, "metacentric_height": 0.125},
         }],
         "gauges": [{"name": "surface_near_box", "kind": "elevation", "x": L / 2 + 0.4}],
+        "damping_zones": [{"x0": sponge, "x1": 0.0, "beta": 10}, {"x0": L - sponge, "x1": L, "beta": 10}],
     }
 
 

@@ -53,6 +53,8 @@ std::string study_field(const std::string& case_field) {
   auto starts = [&](const char* p) { return case_field.rfind(p, 0) == 0; };
   if (starts("/fixed") || starts("/sea_states") || starts("/resolution")) return case_field;
   if (starts("/device/wave")) return "/sea_states";
+  if (starts("/numerics") || starts("/end_time") || starts("/output_interval") || starts("/sample_interval"))
+    return "/fixed" + case_field;
   if (starts("/device/") && !starts("/device/kind")) return "/fixed/" + case_field.substr(8);
   return "";
 }

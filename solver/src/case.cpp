@@ -120,8 +120,20 @@ void read_gauge(FieldReader& r, std::size_t i, Case& c) {
   c.gauges.push_back(g);
 }
 
+// A sponge layer of its own, without a paddle (a roll-decay tank's two
+// ends): the factor (2.24) grows from x0 to x1, so x1 is the wall end.
+void read_damping_zone(FieldReader& r, Case& c) {
+  DampingZone zone;
+  zone.x0 = r.number("x0", std::nullopt, -inf, inf);
+  zone.x1 = r.number("x1", std::nullopt, -inf, inf);
+  zone.beta = r.number("beta", 10.0, 0.0, 1e4);
+  if (std::abs(zone.x1 - zone.x0) < c.dx)
+    r.fail("x1", "must be at least dx = " + std::to_string(c.dx) + " m away from x0");
+  c.damping_zones.push_back(zone);
+}
+
 // Checks that need the whole case: sizes, the domain, gauges inside it.
-void check_consistency(FieldReader& r, Case& c) {
+void check_consistency(FieldReader& r, Case& c, std::size_t sponges) {
   Vec2 lo{inf, inf}, hi{-inf, -inf};
   auto grow = [&](Vec2 p) {
     lo = {std::min(lo.x, p.x), std::min(lo.z, p.z)};
@@ -156,6 +168,13 @@ void check_consistency(FieldReader& r, Case& c) {
                                                        std::to_string(hi.z) + "]");
   }
   if (c.output_interval > c.end_time) r.fail("output_interval", "must not exceed end_time");
+  for (std::size_t i = 0; i < sponges; ++i) {
+    const auto& z = c.damping_zones[i];
+    if (std::max(z.x0, z.x1) <= lo.x || std::min(z.x0, z.x1) >= hi.x)
+      r.fail("damping_zones/" + std::to_string(i) + "/x0",
+             "the zone [" + std::to_string(std::min(z.x0, z.x1)) + ", " + std::to_string(std::max(z.x0, z.x1)) +
+                 "] m lies outside the tank [" + std::to_string(lo.x) + ", " + std::to_string(hi.x) + "] m");
+  }
 }
 
 }  // namespace
@@ -219,6 +238,9 @@ Case parse_case(const nlohmann::json& j) {
   r.array("walls", !r.has("tank") && !section_geometry, [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
   r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
+  // Read before the sections, so a waves section's own zones come after these.
+  r.array("damping_zones", false, [&](FieldReader& z, std::size_t) { read_damping_zone(z, c); });
+  const std::size_t sponges = c.damping_zones.size();
   if (r.has("domain"))
     r.object("domain", true, [&](FieldReader& d) {
       c.domain_min = d.point("min");
@@ -234,7 +256,7 @@ Case parse_case(const nlohmann::json& j) {
       if (auto why = w.motion->unready()) errors.push_back(*why);
   if (errors.empty() && c.fluid_regions.empty())
     r.fail("fluid_regions", "is empty: a case needs at least one fluid region (or a section that makes them)");
-  if (errors.empty()) check_consistency(r, c);
+  if (errors.empty()) check_consistency(r, c, sponges);
   if (errors.empty()) check_bodies(r, c);
   if (!errors.empty()) throw CaseError(errors);
   return c;

@@ -6,6 +6,7 @@
 #include "wecopt/optimizer/study_error.hpp"
 #include "wecopt/server/device_builder.hpp"
 #include "wecopt/server/study_engine.hpp"
+#include "wecopt/solver/case.hpp"
 
 namespace wecopt::server {
 using namespace test;
@@ -67,6 +68,29 @@ TEST(StudyValidation, FigureTheDeviceDoesNotHaveIsRefused) {
   auto j = tank_grid();
   j["objective"]["figure"] = "EEI";
   EXPECT_TRUE(has_error(errors_of(j), "/objective/figure", "bottom_pressure"));
+}
+
+// A device study may choose the scheme's numerics (the c0 rule of a coarse
+// screening): they go to the case, not to the device section, and a bad one
+// is named where the study set it.
+TEST(StudyValidation, FixedNumericsGoToTheDeviceCase) {
+  const auto owc = find_device_builder("owc");
+  if (!owc) GTEST_SKIP() << "built without the devices module";
+  const nlohmann::json sea = {{"kind", "regular"}, {"H", 2.5}, {"T", 8.0}};
+  const auto j = owc->build_case({{"numerics", {{"c0_rule", "flow_speed"}}}}, {{"w", 3.3}, {"y", 3.0}}, sea, 0.05);
+  EXPECT_EQ(j["numerics"]["c0_rule"], "flow_speed");
+  EXPECT_FALSE(j["device"].contains("numerics"));
+  const Case c = parse_case(j);
+  EXPECT_EQ(c.numerics.c0_rule, "flow_speed");
+  nlohmann::json study = {{"name", "owc"},
+                          {"device", "owc"},
+                          {"fixed", {{"numerics", {{"c0_rule", "sound"}}}}},
+                          {"sea_states", {sea}},
+                          {"variables", {{{"name", "w"}, {"levels", {3.3}}}, {{"name", "y"}, {"levels", {3.0}}}}},
+                          {"objective", {{"figure", "EEI"}, {"sense", "maximise"}}},
+                          {"resolution", {{"dx", 0.05}}},
+                          {"method", {{"kind", "grid"}}}};
+  EXPECT_TRUE(has_error(errors_of(study), "/fixed/numerics/c0_rule", "flow_speed")) << errors_of(study).size();
 }
 
 TEST(StudyValidation, StudyNeedingMoreCasesThanTheServerRunsIsRefused) {

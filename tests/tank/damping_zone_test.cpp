@@ -37,8 +37,10 @@ TEST(DampingZone, ReducesVelocityAsEquation224) {
                       {"tank", {{"length", 1.0}, {"height", 0.6}}},
                       {"fluid_regions", {{{"rectangle", {{"min", {0, 0}}, {"max", {1.0, 0.4}}}}}}}};
   for (bool with_zone : {false, true}) {
-    Case c = parse_case(j);
-    if (with_zone) c.damping_zones = {{0.3, 0.7, 200.0}};  // strong, so one step shows it
+    // A sponge of its own (no paddle), strong so that one step shows it.
+    if (with_zone) j["damping_zones"] = {{{"x0", 0.3}, {"x1", 0.7}, {"beta", 200.0}}};
+    const Case c = parse_case(j);
+    ASSERT_EQ(c.damping_zones.size(), with_zone ? 1u : 0u);
     Simulation sim(c);
     auto& p = sim.mutable_particles();
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -56,4 +58,32 @@ TEST(DampingZone, ReducesVelocityAsEquation224) {
     EXPECT_GT(checked, 100);
     if (with_zone) EXPECT_LT(damping_factor(c.damping_zones[0], 0.7, dt), 0.95);  // the zone is felt
   }
+}
+
+TEST(DampingZone, ASpongeOfItsOwnMustLieInTheTankAndSpanADx) {
+  nlohmann::json j = {{"name", "sponges"},
+                      {"dx", 0.02},
+                      {"end_time", 1.0},
+                      {"tank", {{"length", 1.0}, {"height", 0.6}}},
+                      {"fluid_regions", {{{"rectangle", {{"min", {0, 0}}, {"max", {1.0, 0.4}}}}}}},
+                      {"damping_zones", {{{"x0", 0.3}, {"x1", 0.0}}, {{"x0", 0.7}, {"x1", 1.0}}}}};
+  const Case c = parse_case(j);
+  ASSERT_EQ(c.damping_zones.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.damping_zones[0].beta, 10.0);  // (2.24)'s default
+  EXPECT_DOUBLE_EQ(damping_factor(c.damping_zones[0], 0.3, 0.01), 1.0);  // grows toward the wall at x1
+  EXPECT_LT(damping_factor(c.damping_zones[0], 0.0, 0.01), 1.0);
+  auto error_of = [&](const nlohmann::json& zones) {
+    j["damping_zones"] = zones;
+    try {
+      parse_case(j);
+    } catch (const CaseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const auto outside = error_of({{{"x0", 1.5}, {"x1", 2.0}}});
+  EXPECT_NE(outside.find("damping_zones/0/x0"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("outside the tank"), std::string::npos) << outside;
+  const auto narrow = error_of({{{"x0", 0.3}, {"x1", 0.0}}, {{"x0", 0.5}, {"x1", 0.51}}});
+  EXPECT_NE(narrow.find("damping_zones/1/x1"), std::string::npos) << narrow;
 }

@@ -20,7 +20,7 @@ inline nlohmann::json regular_wave(const nlohmann::json& sea_state, const char* 
 }
 
 // Splits a study's fixed parameters into the case's top-level fields (run
-// length and output) and the device section, and lays the variables over
+// length, output, numerics such as the c0 rule) and the device section, and lays the variables over
 // the device section. `depth` is the device's default water depth.
 struct DeviceCaseParts {
   nlohmann::json top = nlohmann::json::object();
@@ -39,7 +39,7 @@ inline DeviceCaseParts split_fixed(const nlohmann::json& fixed, const nlohmann::
   DeviceCaseParts p;
   for (const auto& [key, value] : fixed.items()) {
     if (key == "end_time" || key == "output_interval" || key == "sample_interval" ||
-        key == "write_snapshots")
+        key == "write_snapshots" || key == "numerics")
       p.top[key] = value;
     else if (key == "min_particles_per_height")
       p.waves[key] = value;
