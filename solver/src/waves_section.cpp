@@ -207,7 +207,9 @@ void read_waves_section(FieldReader& r, Case& c) {
   for (std::size_t i = 0; i < c.walls.size(); ++i)
     if (auto m = std::dynamic_pointer_cast<const PaddleMotion>(c.walls[i].motion)) paddles.push_back({i, m});
   if (paddles.empty()) {
-    r.fail("", "no wall has a \"flap\" or \"piston\" motion: a waves section needs a paddle to drive");
+    // A device section that failed has not built its paddle: its own error says why.
+    if (!r.any_errors())
+      r.fail("", "no wall has a \"flap\" or \"piston\" motion: a waves section needs a paddle to drive");
     for (const char* key : {"regular", "irregular", "depth", "allow_breaking", "min_particles_per_height",
                             "flap_kinematics", "damping_zones", "energy_windows"})
       r.raw(key);

@@ -48,6 +48,8 @@ class FieldReader {
   void finish();
 
   std::string child(const std::string& key) const { return path_ + "/" + key; }
+  // Whether anything read so far (this reader or any other sharing its list) failed.
+  bool any_errors() const { return !errors_.empty(); }
 
  private:
   const nlohmann::json& obj_;
