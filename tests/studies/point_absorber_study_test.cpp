@@ -54,6 +54,10 @@ TEST(PointAbsorberStudy, ADesignIsTheSection622CaseWithItsDamping) {
   EXPECT_NEAR(j["bodies"][0]["rectangle"]["min"][1].get<double>(), 1.1 - 0.11, 1e-12);
   EXPECT_NEAR(j["bodies"][0]["rectangle"]["max"][1].get<double>(), 1.1 + 0.11, 1e-12);
   EXPECT_NEAR(c.dx, 0.014, 1e-12);
+  EXPECT_EQ(j["name"], "point_absorber b_PTO=240 H=0.16 T=1.5 dx=0.014");
+  // A design snapped to a lattice reads as written, not to the last binary digit.
+  EXPECT_EQ(device->build_case({{"depth", 1.1}}, {{"b_PTO", 0.1 * 27}}, sea, 0.0127)["name"],
+            "point_absorber b_PTO=2.7 H=0.16 T=1.5 dx=0.01397");
   EXPECT_EQ(j["waves"]["regular"]["height"], 0.16);
   EXPECT_TRUE(errors_of(point_absorber_study(0.014 / 1.1)).empty());
 }

@@ -117,9 +117,7 @@ nlohmann::json build_point_absorber_case(const nlohmann::json& fixed, const nloh
                           {"damping_zones", {{{"x0", t.flat_length}, {"x1", t.shore_x()}, {"beta", 10}}}}};
   if (fixed.contains("min_particles_per_height")) waves["min_particles_per_height"] = fixed["min_particles_per_height"];
 
-  std::string name = "point_absorber";
-  for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
-  name += " H=" + num(H) + " T=" + num(T) + " dx=" + num(dx);
+  const std::string name = design_name("point_absorber", variables) + " H=" + num(H) + " T=" + num(T) + " dx=" + num(dx);
   return {{"name", name},
           {"dx", dx},
           {"end_time", t.end_time},

@@ -19,6 +19,22 @@ inline nlohmann::json regular_wave(const nlohmann::json& sea_state, const char* 
   return {{"H", sea_state.at("H")}, {"T", sea_state.at("T")}};
 }
 
+// "owc w=2.7 y=4.1": a design's variables as a person writes them (a
+// snapped 2.7 is 2.6999999999999997 to the last digit).
+inline std::string design_name(const char* kind, const nlohmann::json& variables) {
+  std::string name = kind;
+  for (const auto& [key, value] : variables.items()) {
+    if (!value.is_number()) {
+      name += " " + key + "=" + value.dump();
+      continue;
+    }
+    char v[32];
+    std::snprintf(v, sizeof v, "%.6g", value.get<double>());
+    name += " " + key + "=" + v;
+  }
+  return name;
+}
+
 // Splits a study's fixed parameters into the case's top-level fields (run
 // length, output, numerics such as the c0 rule) and the device section, and lays the variables over
 // the device section. `depth` is the device's default water depth.
@@ -67,8 +83,7 @@ inline nlohmann::json regular_wave_device_case(const char* kind, const nlohmann:
   if (!p.waves.contains("min_particles_per_height"))
     p.waves["min_particles_per_height"] = device_min_particles_per_height;
   const double dx = dx_fraction * p.depth;
-  std::string name = kind;
-  for (const auto& [key, value] : variables.items()) name += " " + key + "=" + value.dump();
+  std::string name = design_name(kind, variables);
   char tail[96];
   std::snprintf(tail, sizeof tail, " H=%.6g T=%.6g dx=%.6g", p.device["wave"]["H"].get<double>(),
                 p.device["wave"]["T"].get<double>(), dx);
