@@ -2,8 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace wecopt::opt {
+
+namespace {
+// 2.3 + 14 x 0.1 is 3.6999999999999997 in binary: a lattice point is the
+// double nearest its decimal, so designs, case names and the cache agree
+// with what the study file wrote.
+double on_lattice(double x) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.12g", x);
+  return std::strtod(s, nullptr);
+}
+}  // namespace
 
 DesignSpace::DesignSpace(const StudySpec& spec) : spec_(spec) {
   const std::size_t d = spec.variables.size();
@@ -40,7 +53,7 @@ std::vector<double> DesignSpace::snap(const std::vector<double>& x) const {
       out[i] = *it;
     } else if (v.step) {
       const double last = std::floor((v.max - v.min) / *v.step + 1e-9);
-      out[i] = v.min + std::clamp(std::round((xi - v.min) / *v.step), 0.0, last) * *v.step;
+      out[i] = on_lattice(v.min + std::clamp(std::round((xi - v.min) / *v.step), 0.0, last) * *v.step);
     } else {
       out[i] = xi;
     }
