@@ -4,16 +4,22 @@
 // goes, pass by pass.
 //
 //   wecopt_bench [CASE.json] [--steps N] [--threads 1,2] [--repeats 3] [--full]
+//                [--dx D] [--set KEY=VALUE]
 //
 // --full runs the case to its end time instead (the dam-break target of
-// issue 10: wall time for the whole 0.5 s).
+// issue 10: wall time for the whole 0.5 s). --dx refines or coarsens the
+// case (the linearity in N of issue 10: dam break at dx 0.01, 0.005,
+// 0.0025); --set overrides one numerics field, e.g.
+// --set pair_precision=float.
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <optional>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -74,22 +80,45 @@ int main(int argc, char** argv) {
   long steps = 200;
   int repeats = 3;
   bool full = false;
+  std::optional<double> dx;
+  std::vector<std::pair<std::string, std::string>> numerics;
   std::vector<int> threads{1, 2};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--steps" && i + 1 < argc) steps = std::stol(argv[++i]);
     else if (a == "--repeats" && i + 1 < argc) repeats = std::stoi(argv[++i]);
     else if (a == "--full") full = true;
+    else if (a == "--dx" && i + 1 < argc) dx = std::stod(argv[++i]);
+    else if (a == "--set" && i + 1 < argc) {
+      const std::string kv = argv[++i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        std::fprintf(stderr, "--set needs KEY=VALUE, got %s\n", kv.c_str());
+        return 2;
+      }
+      numerics.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    }
     else if (a == "--threads" && i + 1 < argc) {
       threads.clear();
       std::stringstream ss(argv[++i]);
       for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
     } else if (a == "--help") {
-      std::printf("usage: wecopt_bench [CASE.json] [--steps N] [--threads 1,2] [--repeats 3] [--full]\n");
+      std::printf("usage: wecopt_bench [CASE.json] [--steps N] [--threads 1,2] [--repeats 3] [--full] [--dx D] "
+                  "[--set KEY=VALUE]\n");
       return 0;
     } else path = a;
   }
-  const Case c = load_case_file(path);
+  std::ifstream in(path);
+  if (!in) {
+    std::fprintf(stderr, "cannot open case file %s\n", path.c_str());
+    return 2;
+  }
+  nlohmann::json j = nlohmann::json::parse(in);
+  if (dx) j["dx"] = *dx;
+  // A value that reads as JSON (a number, true) is taken as such, else as a string.
+  for (const auto& [key, value] : numerics)
+    j["numerics"][key] = nlohmann::json::accept(value) ? nlohmann::json::parse(value) : nlohmann::json(value);
+  const Case c = parse_case(j);
   {
     Simulation probe(c);
     std::printf("case %s: %zu particles (%zu fluid), c0 = %.2f m/s, %zu bytes/particle\n", c.name.c_str(),

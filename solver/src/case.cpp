@@ -57,6 +57,7 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.delta_sph = r.number("delta_sph", 0.0, 0.0, 1.0);
   n.artificial_viscosity = r.number("artificial_viscosity", 0.0, 0.0, 1.0);
   n.vfs_symmetric = r.boolean("vfs_symmetric", false);
+  n.pair_precision = r.string("pair_precision", "double", {"double", "float"});
 }
 
 void read_wall(FieldReader& r, std::size_t i, Case& c) {

@@ -66,6 +66,10 @@ struct Numerics {
   double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
   double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
   bool vfs_symmetric = false;       // momentum-conserving VFS; false: (2.12) as printed
+  // Arithmetic of the pair sweeps: "double", or "float" (r_ij from the
+  // double positions, then kernel, gradient and pair products in float;
+  // state and per-particle results in double).
+  std::string pair_precision = "double";
 };
 
 enum class GaugeKind { elevation, point };

@@ -2,6 +2,7 @@
 // The quintic spline kernel (2.5) with support radius 3h. q = |r_ij| / h
 // (the thesis prints |r|^2 / h, a typo).
 #include <numbers>
+#include <type_traits>
 
 #include "wecopt/solver/vec2.hpp"
 
@@ -17,31 +18,38 @@ class KernelQuintic {
 
   // Branch-free: each piece is max(0, k - q)^n, so every term vanishes past
   // its own radius and the loops over neighbours vectorise. The same sums
-  // as the piecewise form of (2.5), term for term.
-  real value(real r) const {  // (2.5)
-    const real q = r * inv_h_;
-    const real a = max0(3 - q), b = max0(2 - q), c = max0(1 - q);
-    return alpha_d_ * (pow5(a) - 6 * pow5(b) + 15 * pow5(c));
+  // as the piecewise form of (2.5), term for term. T is double, or float in
+  // the pair sweeps of numerics.pair_precision = "float" (8 lanes, not 4).
+  template <class T = real>
+  T value(std::type_identity_t<T> r) const {  // (2.5)
+    const T q = r * T(inv_h_);
+    const T a = max0(T(3) - q), b = max0(T(2) - q), c = max0(T(1) - q);
+    return T(alpha_d_) * (pow5(a) - T(6) * pow5(b) + T(15) * pow5(c));
   }
 
   // dW/dr (negative inside the support, zero at r = 0 and past 3h).
-  real derivative(real r) const {
-    const real q = r * inv_h_;
-    const real a = max0(3 - q), b = max0(2 - q), c = max0(1 - q);
-    return alpha_d_ * inv_h_ * (-5 * pow4(a) + 30 * pow4(b) - 75 * pow4(c));
+  template <class T = real>
+  T derivative(std::type_identity_t<T> r) const {
+    const T q = r * T(inv_h_);
+    const T a = max0(T(3) - q), b = max0(T(2) - q), c = max0(T(1) - q);
+    return T(alpha_d_ * inv_h_) * (T(-5) * pow4(a) + T(30) * pow4(b) - T(75) * pow4(c));
   }
 
   // (dW/dr) / r, finite at r = 0 (where it is 0 by symmetry): the factor
   // f_ij of grad_i W_ij = f_ij r_ij.
-  real derivative_over_r(real r) const { return derivative(r) / (r > min_r_ ? r : min_r_); }
+  template <class T = real>
+  T derivative_over_r(std::type_identity_t<T> r) const { return derivative<T>(r) / (r > T(min_r_) ? r : T(min_r_)); }
 
   // grad_i W_ij for r_ij = r_i - r_j with |r_ij| = r > 0.
   Vec2 gradient(Vec2 rij, real r) const { return rij * (derivative(r) / r); }
 
  private:
-  static real max0(real a) { return a > 0 ? a : 0; }
-  static real pow4(real a) { const real a2 = a * a; return a2 * a2; }
-  static real pow5(real a) { return pow4(a) * a; }
+  template <class T>
+  static T max0(T a) { return a > T(0) ? a : T(0); }
+  template <class T>
+  static T pow4(T a) { const T a2 = a * a; return a2 * a2; }
+  template <class T>
+  static T pow5(T a) { return pow4(a) * a; }
   real h_, inv_h_, alpha_d_, min_r_ = 1e-9 * h_;
 };
 

@@ -81,8 +81,10 @@ class Simulation final : public SimulationView {
   void equation_of_state_pass();
   void volume_pass();
   void correction_and_rates_pass();
-  template <bool WithDiffusion>
-  void correction_and_rates_sweep();
+  template <bool WithDiffusion, class P>
+  void correction_and_rates_sweep();  // P: the precision of the pair arithmetic
+  bool single_precision_pairs() const;  // numerics.pair_precision == "float"
+  void fill_single_precision_copies();
   void body_force_pass();  // body_coupling.cpp
   void place_bodies();     // body_coupling.cpp
   void build_bodies();     // body_coupling.cpp
@@ -103,6 +105,10 @@ class Simulation final : public SimulationView {
   std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   std::vector<real> pressure_term_;  // p / rho^2, per particle, for the momentum pass
   std::vector<real> fluid_weight_;   // 1 for a fluid particle, else 0: a select the loops can vectorise
+  // Float copies of the neighbour-side fields, for numerics.pair_precision = "float".
+  struct SinglePrecisionFields {
+    std::vector<float> u, w, vol, rho, pr2, fluid;
+  } single_;
   PassTimes times_;
   double time_ = 0, dt_ = 0, dt_first_ = 0;
   long step_ = 0;
