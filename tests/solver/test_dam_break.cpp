@@ -42,5 +42,7 @@ TEST(DamBreak, RunsConservesMassAndFrontAdvances) {
   // at about t sqrt(g/a) = 3.2 for a = 1 m, i.e. t ~ 1.0 s; by 0.8 s it is
   // well past the middle.
   EXPECT_GT(fronts.back(), 2.5);
-  std::printf("front at t = 0.8 s: %.2f m\n", fronts.back());
+  std::printf("front every 0.1 s:");
+  for (std::size_t k = 1; k < fronts.size(); k += 2) std::printf(" %.3f", fronts[k]);
+  std::printf(" m\n");
 }

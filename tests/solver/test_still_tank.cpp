@@ -53,9 +53,9 @@ StillTankRun run_still_tank(double artificial_viscosity) {
   StillTankRun r{p_sum / std::max(p_samples, 1), rho0 * g * depth, ke_peak, ke_late_max,
                  std::sqrt(2 * ke_late_max / mass), sim.lost_count()};
   std::printf("alpha %.2f: bottom pressure %.1f Pa, hydrostatic %.1f Pa (%.2f %%); KE peak %.3g J/m, "
-              "late max %.3g J/m, late rms speed %.3g m/s\n",
+              "late max %.3g J/m, late rms speed %.3g m/s; max |rho / rho0 - 1| %.3g at the end\n",
               artificial_viscosity, r.p_bottom, r.expected, 100 * (r.p_bottom / r.expected - 1), ke_peak,
-              ke_late_max, r.v_rms_late);
+              ke_late_max, r.v_rms_late, sim.max_density_deviation());
   return r;
 }
 }  // namespace
