@@ -40,6 +40,41 @@ void Simulation::density_filter_pass() {
 // delta r_i = beta sum_j r_ij / |r_ij|^3 r0^2 |delta u_i| dt (2.13), with r0
 // the mean neighbour distance. Both are computed from the state at the end
 // of the step and applied afterwards, so the order of particles is moot.
+namespace {
+struct SurfaceSums {
+  real sw, su, sv, sum_r, shx, shz, inside;
+};
+
+// The sums of (2.12) and (2.13) over i's list, sw starting from the self
+// term. P is the precision of the pair arithmetic (numerics.pair_precision);
+// r_ij is taken from the double positions first.
+template <class P>
+SurfaceSums surface_sums(const KernelQuintic& kernel, real sw0, real xi, real zi, P ui, P wi, const real* x,
+                         const real* z, const P* u, const P* w, const P* fluid, const std::uint32_t* nb,
+                         std::uint32_t m, real support2, real min_r3) {
+  const P s2 = static_cast<P>(support2), r3_floor = static_cast<P>(min_r3);
+  P sw = static_cast<P>(sw0), su = 0, sv = 0, sum_r = 0, shx = 0, shz = 0, inside = 0;
+#pragma omp simd reduction(+ : sw, su, sv, sum_r, shx, shz, inside)
+  for (std::uint32_t a = 0; a < m; ++a) {
+    const std::uint32_t j = nb[a];
+    const P dx = static_cast<P>(xi - x[j]), dz = static_cast<P>(zi - z[j]), r2 = dx * dx + dz * dz;
+    const P in = r2 < s2 && r2 > P(0) ? P(1) : P(0);
+    const P r = std::sqrt(r2);
+    // VFS averages over the fluid: a wall's velocity in the average would
+    // act as a friction of 7.5 % per step and glue surface particles to it.
+    const P wij = fluid[j] * kernel.value<P>(r);
+    sw += wij;
+    su += (ui - u[j]) * wij;
+    sv += (wi - w[j]) * wij;
+    sum_r += in * r;
+    const P inv_r3 = in / (r2 * r + r3_floor);
+    shx += dx * inv_r3, shz += dz * inv_r3;
+    inside += in;
+  }
+  return {sw, su, sv, sum_r, shx, shz, inside};
+}
+}  // namespace
+
 void Simulation::surface_pass() {
   const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
@@ -48,32 +83,20 @@ void Simulation::surface_pass() {
   const real *x = p_.x.data(), *z = p_.z.data(), *u = p_.u.data(), *w = p_.w.data();
   const real* fluid = fluid_weight_.data();
   const ParticleKind* kind = p_.kind.data();
+  const bool single = single_precision_pairs();
+  if (single) fill_single_precision_copies();  // the velocities at the end of the step
+  const float *uf = single_.u.data(), *wf = single_.w.data(), *fluidf = single_.fluid.data();
   // Keeps 1 / r^3 finite for coincident particles, which add nothing.
   const real min_r3 = std::pow(1e-6 * kernel_.h(), 3);
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
     if (kind[i] != ParticleKind::fluid) continue;
-    const real xi = x[i], zi = z[i], ui = u[i], wi = w[i];
+    const real xi = x[i], zi = z[i];
     const std::uint32_t* nb = search_.list(i);
     const std::uint32_t m = search_.count(i);
-    real sw = w0, su = 0, sv = 0, sum_r = 0, shx = 0, shz = 0, inside = 0;
-#pragma omp simd reduction(+ : sw, su, sv, sum_r, shx, shz, inside)
-    for (std::uint32_t a = 0; a < m; ++a) {
-      const std::uint32_t j = nb[a];
-      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
-      const real in = r2 < support2 && r2 > 0 ? 1 : 0;
-      const real r = std::sqrt(r2);
-      // VFS averages over the fluid: a wall's velocity in the average would
-      // act as a friction of 7.5 % per step and glue surface particles to it.
-      const real wij = fluid[j] * kernel_.value(r);
-      sw += wij;
-      su += (ui - u[j]) * wij;
-      sv += (wi - w[j]) * wij;
-      sum_r += in * r;
-      const real inv_r3 = in / (r2 * r + min_r3);
-      shx += dx * inv_r3, shz += dz * inv_r3;
-      inside += in;
-    }
+    const auto [sw, su, sv, sum_r, shx, shz, inside] =
+        single ? surface_sums<float>(kernel_, w0, xi, zi, uf[i], wf[i], x, z, uf, wf, fluidf, nb, m, support2, min_r3)
+               : surface_sums<real>(kernel_, w0, xi, zi, u[i], w[i], x, z, u, w, fluid, nb, m, support2, min_r3);
     p_.du[i] = su / sw;
     p_.dw[i] = sv / sw;
     kernel_sum[i] = sw;
