@@ -262,7 +262,9 @@ double Simulation::max_density_deviation() const {
 }
 
 std::size_t Simulation::bytes_per_particle() const {
-  return p_.bytes_per_particle() + search_.bytes_per_particle() + 5 * sizeof(real);  // 3 scratch, p / rho^2, fluid weight
+  // 3 scratch, p / rho^2, fluid weight; in float, six float copies for the pair sweeps
+  return p_.bytes_per_particle() + search_.bytes_per_particle() + 5 * sizeof(real) +
+         (single_precision_pairs() ? 6 * sizeof(float) : 0);
 }
 
 namespace {

@@ -35,17 +35,12 @@ void Simulation::density_filter_pass() {
     if (p_.kind[i] == ParticleKind::fluid) p_.rho[i] = filtered[i];
 }
 
-// delta u_i = sum_j (u_i - u_j) W_ij / sum_j W_ij (2.12). Free-surface
-// particles: u_i <- u_i - epsilon delta u_i. Others are shifted by APD,
-// delta r_i = beta sum_j r_ij / |r_ij|^3 r0^2 |delta u_i| dt (2.13), with r0
-// the mean neighbour distance. Both are computed from the state at the end
-// of the step and applied afterwards, so the order of particles is moot.
 namespace {
 struct SurfaceSums {
   real sw, su, sv, sum_r, shx, shz, inside;
 };
 
-// The sums of (2.12) and (2.13) over i's list, sw starting from the self
+// The VFS and APD sums over i's list, sw starting from the self
 // term. P is the precision of the pair arithmetic (numerics.pair_precision);
 // r_ij is taken from the double positions first.
 template <class P>
@@ -75,6 +70,11 @@ SurfaceSums surface_sums(const KernelQuintic& kernel, real sw0, real xi, real zi
 }
 }  // namespace
 
+// delta u_i = sum_j (u_i - u_j) W_ij / sum_j W_ij (2.12). Free-surface
+// particles: u_i <- u_i - epsilon delta u_i. Others are shifted by APD,
+// delta r_i = beta sum_j r_ij / |r_ij|^3 r0^2 |delta u_i| dt (2.13), with r0
+// the mean neighbour distance. Both are computed from the state at the end
+// of the step and applied afterwards, so the order of particles is moot.
 void Simulation::surface_pass() {
   const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
