@@ -31,6 +31,9 @@ Simulation::Simulation(const Case& c)
       kernel_(c.smoothing_length()),
       eos_(c.fluid.rho0, wecopt::speed_of_sound(c), c.fluid.gamma),
       mass_(c.particle_mass()) {
+  for (auto& wall : case_.walls)
+    if (wall.motion)
+      if (auto own = wall.motion->instance_for_simulation()) wall.motion = std::move(own);
   build_particles();
   search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
                     case_.numerics.neighbour_skin * kernel_.support());
@@ -185,6 +188,8 @@ void Simulation::advance() {
   }
   { Stopwatch s(times_.surface); surface_pass(); }
   { Stopwatch s(times_.checks); mark_lost_and_check(); }
+  for (const auto& wall : case_.walls)
+    if (wall.motion) wall.motion->observe(*this);
   // Rates at the new state start the next step (and feed its time step).
   evaluate();
 }
@@ -295,6 +300,8 @@ void Simulation::save_state(std::ostream& out) const {
   put_vec(out, p_.group);
   put_vec(out, p_.id);
   for (const auto& b : bodies_) b.save(out);
+  for (const auto& wall : case_.walls)
+    if (wall.motion) wall.motion->save(out);
 }
 
 void Simulation::load_state(std::istream& in) {
@@ -307,6 +314,8 @@ void Simulation::load_state(std::istream& in) {
   get_vec(in, p_.group);
   get_vec(in, p_.id);
   for (auto& b : bodies_) b.load(in);
+  for (const auto& wall : case_.walls)
+    if (wall.motion) wall.motion->load(in);
   if (!in) throw std::runtime_error("checkpoint is truncated");
   const std::size_t n = p_.x.size();
   p_.resize(n);

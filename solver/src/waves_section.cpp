@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "active_absorption_reader.hpp"
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/field_reader.hpp"
 #include "wecopt/solver/paddle_motion.hpp"
@@ -211,7 +212,7 @@ void read_waves_section(FieldReader& r, Case& c) {
     if (!r.any_errors())
       r.fail("", "no wall has a \"flap\" or \"piston\" motion: a waves section needs a paddle to drive");
     for (const char* key : {"regular", "irregular", "depth", "allow_breaking", "min_particles_per_height",
-                            "flap_kinematics", "damping_zones", "energy_windows"})
+                            "flap_kinematics", "damping_zones", "energy_windows", "active_absorption"})
       r.raw(key);
     return;
   }
@@ -225,7 +226,7 @@ void read_waves_section(FieldReader& r, Case& c) {
   if (regular == r.has("irregular")) {
     r.fail("", "needs exactly one of \"regular\" or \"irregular\"");
     for (const char* key : {"regular", "irregular", "allow_breaking", "min_particles_per_height", "flap_kinematics",
-                            "damping_zones", "energy_windows"})
+                            "damping_zones", "energy_windows", "active_absorption"})
       r.raw(key);
     return;
   }
@@ -244,11 +245,16 @@ void read_waves_section(FieldReader& r, Case& c) {
   const bool allow_breaking = r.boolean("allow_breaking", false);
   const double per_height = r.number("min_particles_per_height", 8.0, 1.0, 1000.0);
   if (!ok) {  // the rest depends on the wave; mark it read so it is not reported as unknown
-    r.raw("damping_zones"), r.raw("energy_windows");
+    r.raw("damping_zones"), r.raw("energy_windows"), r.raw("active_absorption");
     return;
   }
   check_target(r, c, t, regular ? "regular" : "irregular", allow_breaking, per_height);
 
+  const double design_omega =
+      t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
+  DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0};
+  design.celerity = waves::phase_celerity(design.wave_number, t.depth, g);
+  const auto absorption = read_active_absorption(r, c, paddles.front().motion->kind(), design);
   double reach = -inf;
   for (auto& p : paddles) {
     const Eigen::Vector2d hinge(p.motion->hinge().x, p.motion->hinge().z);
@@ -259,6 +265,7 @@ void read_waves_section(FieldReader& r, Case& c) {
     else
       p.motion = t.regular ? p.motion->driven_by(waves::PistonPaddle::regular(t.wave))
                            : p.motion->driven_by(waves::PistonPaddle::irregular(t.sea, ramp));
+    if (absorption) p.motion = p.motion->absorbing(*absorption, c.walls[p.wall].points.front().x, water.z_max);
     c.walls[p.wall].motion = p.motion;
     reach = std::max(reach, paddle_reach(c, p, t));
   }
@@ -283,6 +290,11 @@ void read_waves_section(FieldReader& r, Case& c) {
   figures["depth"] = t.depth;
   figures["still_water_z"] = water.z_max;
   figures["paddle"] = paddles.front().motion->kind() == PaddleKind::flap ? "flap" : "piston";
+  if (absorption)
+    figures["active_absorption"] = {{"gain", absorption->gain},
+                                    {"probe_distance", absorption->probe_distance},
+                                    {"filter_time", absorption->filter_time},
+                                    {"drift_time", absorption->drift_time}};
   figures["paddle_x"] = c.walls[paddles.front().wall].points.front().x;
   figures["rho0"] = c.fluid.rho0;
   figures["g"] = g;
@@ -291,8 +303,9 @@ void read_waves_section(FieldReader& r, Case& c) {
   const double peak_omega = t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
   read_energy_windows(r, c, water, t, figures["paddle_x"].get<double>(),
                       waves::group_velocity(waves::wave_number(peak_omega, t.depth, g), t.depth, g), figures);
-  auto paddle = paddles.front().motion;
-  c.monitors.push_back([paddle, figures](const Case&) { return make_paddle_monitor(paddle, figures); });
+  const std::size_t wall = paddles.front().wall;
+  const bool absorbs = absorption.has_value();
+  c.monitors.push_back([wall, absorbs, figures](const Case&) { return make_paddle_monitor(wall, absorbs, figures); });
 }
 
 }  // namespace wecopt

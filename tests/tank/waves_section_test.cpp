@@ -9,6 +9,7 @@
 #include "tank_case.hpp"
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/error.hpp"
+#include "wecopt/solver/paddle_motion.hpp"
 #include "wecopt/solver/wave_tank.hpp"
 
 using namespace wecopt;
@@ -124,4 +125,19 @@ TEST_F(WavesSection, ABadWaveDoesNotMakeTheOtherFieldsUnknown) {
     EXPECT_FALSE(e.empty());
     for (const auto& err : e) EXPECT_EQ(err.message.find("not a known field"), std::string::npos) << format_errors(e);
   }
+}
+
+TEST_F(WavesSection, ActiveAbsorptionIsTunedToTheWaveAndItsProbeKeptOffThePaddle) {
+  auto j = deep_tank(0.1);
+  j["waves"]["active_absorption"] = nlohmann::json::object();
+  const Case c = parse_case(j);
+  const auto& paddle = dynamic_cast<const PaddleMotion&>(*c.walls.at(0).motion);
+  EXPECT_TRUE(paddle.absorbs());
+  // A probe inside the paddle's kernel support would read a surface the wall's missing fluid lowers.
+  j["waves"]["active_absorption"] = {{"probe_distance", 0.001}};
+  EXPECT_TRUE(names(errors_of(j), "/waves/active_absorption/probe_distance", "allowed range")) << format_errors(errors_of(j));
+  j["waves"]["active_absorption"] = {{"drift_time", 0.1}};  // under one period (0.566 s)
+  EXPECT_TRUE(names(errors_of(j), "/waves/active_absorption/drift_time", "allowed range"));
+  j["waves"]["active_absorption"] = {{"gain", 3}};
+  EXPECT_TRUE(names(errors_of(j), "/waves/active_absorption/gain", "not a known field"));
 }

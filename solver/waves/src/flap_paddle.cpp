@@ -45,17 +45,20 @@ FlapPaddle FlapPaddle::irregular(const IrregularSea& sea, Eigen::Vector2d hinge,
                     kinematics);
 }
 
-TimeDerivatives FlapPaddle::swl_displacement(double t) const {
+TimeDerivatives FlapPaddle::swl_displacement(double t, const TimeDerivatives& correction) const {
   const Eigen::Vector2d swl_point = hinge_ + Eigen::Vector2d(0, depth_);
-  const auto p = wall_point(swl_point, t);
+  const auto p = wall_point(swl_point, t, correction);
   return {p.position.x() - swl_point.x(), p.velocity.x(), p.acceleration.x()};
 }
 
-WallPointKinematics FlapPaddle::wall_point(const Eigen::Vector2d& r0, double t) const {
+WallPointKinematics FlapPaddle::wall_point(const Eigen::Vector2d& r0, double t,
+                                           const TimeDerivatives& correction) const {
   const Eigen::Vector2d arm = r0 - hinge_;
+  const TimeDerivatives extra{correction.value / depth_, correction.rate / depth_, correction.acceleration / depth_};
   WallPointKinematics k;
   if (kinematics_ == FlapKinematics::exact_rotation) {
-    const TimeDerivatives phi = rotation_angle(t);
+    TimeDerivatives phi = rotation_angle(t);
+    phi.value += extra.value, phi.rate += extra.rate, phi.acceleration += extra.acceleration;
     const Eigen::Vector2d p = rotate_clockwise(arm, phi.value);
     // d/dt of a clockwise rotation: v = -phi' J p, a = -phi'' J p - phi'^2 p.
     k.position = hinge_ + p;
@@ -67,7 +70,8 @@ WallPointKinematics FlapPaddle::wall_point(const Eigen::Vector2d& r0, double t) 
   const TimeDerivatives sin_theta{std::sin(theta.value), std::cos(theta.value) * theta.rate,
                                   -std::sin(theta.value) * theta.rate * theta.rate +
                                       std::cos(theta.value) * theta.acceleration};
-  const TimeDerivatives x = sin_theta * ramp_.at(t);  // (2.16), per unit z0
+  TimeDerivatives x = sin_theta * ramp_.at(t);  // (2.16), per unit z0
+  x.value += extra.value, x.rate += extra.rate, x.acceleration += extra.acceleration;
   k.position = r0 + Eigen::Vector2d(arm.y() * x.value, 0);
   k.velocity = {arm.y() * x.rate, 0};
   k.acceleration = {arm.y() * x.acceleration, 0};

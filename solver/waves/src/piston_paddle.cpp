@@ -24,8 +24,10 @@ PistonPaddle PistonPaddle::irregular(const IrregularSea& sea, double ramp_rate) 
   return PistonPaddle(HarmonicSeries(std::move(terms)), TanhRamp(ramp_rate));
 }
 
-WallPointKinematics PistonPaddle::wall_point(const Eigen::Vector2d& r0, double t) const {
-  const TimeDerivatives x = displacement(t);
+WallPointKinematics PistonPaddle::wall_point(const Eigen::Vector2d& r0, double t,
+                                             const TimeDerivatives& correction) const {
+  TimeDerivatives x = displacement(t);
+  x.value += correction.value, x.rate += correction.rate, x.acceleration += correction.acceleration;
   WallPointKinematics k;
   k.position = r0 + Eigen::Vector2d(x.value, 0);
   k.velocity = {x.rate, 0};

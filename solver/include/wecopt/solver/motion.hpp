@@ -2,6 +2,7 @@
 // Prescribed motion of a wall: every wall particle follows r(t) given its
 // position r0 at t = 0. Paddles (flap, piston) are motions of this kind.
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 namespace wecopt {
 
 class FieldReader;
+class SimulationView;
 struct Case;
 
 class WallMotion {
@@ -26,6 +28,15 @@ class WallMotion {
   // motion that a case section must drive (a paddle, driven by "waves")
   // says so here; parse_case asks once every section has had its turn.
   virtual std::optional<FieldError> unready() const { return std::nullopt; }
+
+  // A motion that answers the flow (an absorbing paddle) has state of its
+  // own. Each simulation asks for its own instance (nullptr: this one has no
+  // state and can be shared), lets it see the flow once at the end of every
+  // step, and keeps its state in the checkpoint.
+  virtual std::shared_ptr<const WallMotion> instance_for_simulation() const { return nullptr; }
+  virtual void observe(const SimulationView&) const {}
+  virtual void save(std::ostream&) const {}
+  virtual void load(std::istream&) const {}
 };
 
 // A motion type readable from a case file: `"motion": {"type": NAME, ...}`.

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "wecopt/solver/motion.hpp"
+#include "wecopt/waves/active_absorption.hpp"
 #include "wecopt/waves/flap_paddle.hpp"
 #include "wecopt/waves/piston_paddle.hpp"
 
@@ -32,26 +33,52 @@ class PaddleMotion final : public WallMotion {
   std::shared_ptr<const PaddleMotion> driven_by(waves::FlapPaddle flap) const;
   std::shared_ptr<const PaddleMotion> driven_by(waves::PistonPaddle piston) const;
 
-  // Horizontal displacement of the paddle at the still-water level.
+  // The same paddle absorbing the waves that come back to it
+  // (active_absorption.hpp); `face_x` is its face at the still-water level
+  // at rest, `still_water_z` that level.
+  std::shared_ptr<const PaddleMotion> absorbing(waves::AbsorberSettings settings, double face_x,
+                                                double still_water_z) const;
+  bool absorbs() const { return absorption_ != nullptr; }
+
+  // Horizontal displacement of the paddle at the still-water level, the
+  // absorption's correction included.
   waves::TimeDerivatives swl_displacement(double t) const;
+  // The correction alone, and the reflected elevation it answers (0 without absorption).
+  waves::TimeDerivatives absorption_correction(double t) const;
+  double reflected_elevation() const;
 
   Vec2 position(Vec2 r0, double t) const override;
   Vec2 velocity(Vec2 r0, double t) const override;
   Vec2 acceleration(Vec2 r0, double t) const override;
   std::optional<FieldError> unready() const override;
+  std::shared_ptr<const WallMotion> instance_for_simulation() const override;
+  void observe(const SimulationView& sim) const override;
+  void save(std::ostream& out) const override;
+  void load(std::istream& in) const override;
 
  private:
+  struct Absorption {
+    waves::ActiveAbsorber absorber;
+    double face_x = 0, still_water_z = 0;
+    double reference = 0;  // the probe's surface level in still water
+    bool has_reference = false;
+  };
   waves::WallPointKinematics at(Vec2 r0, double t) const;
+  waves::TimeDerivatives target_swl_displacement(double t) const;
   PaddleKind kind_;
   Vec2 hinge_;
   std::string field_;
   std::variant<std::monostate, waves::FlapPaddle, waves::PistonPaddle> drive_;
+  // The controller's state; not shared between simulations (instance_for_simulation).
+  std::shared_ptr<Absorption> absorption_;
 };
 
 class Monitor;
-// Records the paddle's displacement at the still-water level ("paddle"
-// in results.h5) and carries the generated wave in its figures.
-std::shared_ptr<Monitor> make_paddle_monitor(std::shared_ptr<const PaddleMotion> paddle, const nlohmann::json& wave);
+// Records the displacement at the still-water level of the paddle that is
+// case wall `wall` ("paddle" in results.h5), with the absorption's
+// correction and the reflected elevation when it absorbs, and carries the
+// generated wave in its figures.
+std::shared_ptr<Monitor> make_paddle_monitor(std::size_t wall, bool absorbs, const nlohmann::json& wave);
 
 // Registers the "flap" and "piston" motion types.
 void register_paddle_motions();

@@ -41,11 +41,13 @@ class FlapPaddle {
   TimeDerivatives angle(double t) const { return angle_.at(t); }
   // R(t) theta(t): the angle the flap actually has in exact_rotation.
   TimeDerivatives rotation_angle(double t) const { return ramp_.at(t) * angle_.at(t); }
-  // Horizontal displacement of the material point at the still-water level.
-  TimeDerivatives swl_displacement(double t) const;
+  // Horizontal displacement of the material point at the still-water level;
+  // `correction` is one added at that level (an absorbing paddle's), which
+  // turns the flap by correction / depth more.
+  TimeDerivatives swl_displacement(double t, const TimeDerivatives& correction = {}) const;
 
   // The wall point that is at r0 when the flap is vertical (t <= 0).
-  WallPointKinematics wall_point(const Eigen::Vector2d& r0, double t) const;
+  WallPointKinematics wall_point(const Eigen::Vector2d& r0, double t, const TimeDerivatives& correction = {}) const;
   Eigen::Vector2d position(const Eigen::Vector2d& r0, double t) const { return wall_point(r0, t).position; }
   Eigen::Vector2d velocity(const Eigen::Vector2d& r0, double t) const { return wall_point(r0, t).velocity; }
   Eigen::Vector2d acceleration(const Eigen::Vector2d& r0, double t) const {

@@ -25,7 +25,8 @@ class PistonPaddle {
   TimeDerivatives displacement(double t) const { return ramp_.at(t) * displacement_.at(t); }
   TimeDerivatives swl_displacement(double t) const { return displacement(t); }
 
-  WallPointKinematics wall_point(const Eigen::Vector2d& r0, double t) const;
+  // `correction` is added to X(t) (an absorbing paddle's).
+  WallPointKinematics wall_point(const Eigen::Vector2d& r0, double t, const TimeDerivatives& correction = {}) const;
   Eigen::Vector2d position(const Eigen::Vector2d& r0, double t) const { return wall_point(r0, t).position; }
   Eigen::Vector2d velocity(const Eigen::Vector2d& r0, double t) const { return wall_point(r0, t).velocity; }
   Eigen::Vector2d acceleration(const Eigen::Vector2d& r0, double t) const {
