@@ -1,5 +1,6 @@
 #include "wecopt/devices/owc_geometry.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace wecopt::devices {
@@ -98,11 +99,18 @@ void add_owc_geometry(const OwcGeometry& g, Case& c, int layers, std::shared_ptr
   paddle.motion = std::move(paddle_motion);
   c.walls.push_back(paddle);
 
-  // One outline from under the paddle to the top of the front wall: the bed
-  // reaches under the paddle so a rotating flap never opens a gap.
+  // One outline from the top of a pit behind the paddle to the top of the
+  // front wall: the bed runs under the paddle, so a rotating flap never
+  // opens a gap, and on into a pit as deep as the paddle is tall. In a long
+  // run the device's reflection, re-reflected by the paddle, builds a
+  // standing wave that overtops it (docs/validation.md); the pit keeps that
+  // water in the tank, as a flume's paddle box does, instead of letting it
+  // fall out of the domain and stop the run. Half the paddle's height holds
+  // its top's backward swing.
+  const double pit = std::max(under, 0.5 * s.top_z);
   WallSpec tank;
   tank.name = "bed_and_chamber";
-  tank.points = {{-under, 0}};
+  tank.points = {{-pit, s.top_z}, {-pit, 0}};
   for (Vec2 p : chamber_outline(s)) tank.points.push_back(p);
   tank.solid_on_right = true;
   tank.layers = layers;
