@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "wecopt/solver/damping_zone.hpp"
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/field_reader.hpp"
 #include "wecopt/solver/geometry.hpp"
@@ -121,18 +122,6 @@ void read_gauge(FieldReader& r, std::size_t i, Case& c) {
   c.gauges.push_back(g);
 }
 
-// A sponge layer of its own, without a paddle (a roll-decay tank's two
-// ends): the factor (2.24) grows from x0 to x1, so x1 is the wall end.
-void read_damping_zone(FieldReader& r, Case& c) {
-  DampingZone zone;
-  zone.x0 = r.number("x0", std::nullopt, -inf, inf);
-  zone.x1 = r.number("x1", std::nullopt, -inf, inf);
-  zone.beta = r.number("beta", 10.0, 0.0, 1e4);
-  if (std::abs(zone.x1 - zone.x0) < c.dx)
-    r.fail("x1", "must be at least dx = " + std::to_string(c.dx) + " m away from x0");
-  c.damping_zones.push_back(zone);
-}
-
 // Checks that need the whole case: sizes, the domain, gauges inside it.
 void check_consistency(FieldReader& r, Case& c, std::size_t sponges) {
   Vec2 lo{inf, inf}, hi{-inf, -inf};
@@ -240,7 +229,9 @@ Case parse_case(const nlohmann::json& j) {
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
   r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
   // Read before the sections, so a waves section's own zones come after these.
-  r.array("damping_zones", false, [&](FieldReader& z, std::size_t) { read_damping_zone(z, c); });
+  // Sponge layers of their own, without a paddle (a roll-decay tank's two ends).
+  r.array("damping_zones", false,
+          [&](FieldReader& z, std::size_t) { c.damping_zones.push_back(read_damping_zone(z, c.dx)); });
   const std::size_t sponges = c.damping_zones.size();
   if (r.has("domain"))
     r.object("domain", true, [&](FieldReader& d) {

@@ -12,6 +12,7 @@
 
 #include "active_absorption_reader.hpp"
 #include "wecopt/solver/case.hpp"
+#include "wecopt/solver/damping_zone.hpp"
 #include "wecopt/solver/field_reader.hpp"
 #include "wecopt/solver/paddle_motion.hpp"
 #include "wecopt/solver/wave_energy_monitor.hpp"
@@ -153,12 +154,8 @@ void check_target(FieldReader& r, const Case& c, const Target& t, const std::str
 
 void read_damping_zones(FieldReader& r, Case& c, const Water& water, double reach) {
   r.array("damping_zones", false, [&](FieldReader& z, std::size_t) {
-    DampingZone zone;
-    zone.x0 = z.number("x0", std::nullopt, -inf, inf);
-    zone.x1 = z.number("x1", std::nullopt, -inf, inf);
-    zone.beta = z.number("beta", 10.0, 0.0, 1e4);
+    const DampingZone zone = read_damping_zone(z, c.dx);
     const double lo = std::min(zone.x0, zone.x1), hi = std::max(zone.x0, zone.x1);
-    if (hi - lo < c.dx) z.fail("x1", "must be at least dx = " + num(c.dx) + " m away from x0");
     if (lo <= reach)
       z.fail("x0", "the zone [" + num(lo) + ", " + num(hi) + "] m reaches the paddle, whose front moves to x = " +
                        num(reach) + " m: the zone must start beyond it");

@@ -4,6 +4,14 @@
 
 namespace wecopt {
 
+class FieldReader;
+
+// One zone as a case writes it, {"x0": m, "x1": m, "beta": 10}: the factor
+// grows from x0 to x1. Refused when x1 is within dx of x0. Both the top-level
+// sponges and the waves section's zones are read by it; the section adds its
+// checks against the paddle and the water.
+DampingZone read_damping_zone(FieldReader& r, double dx);
+
 // f_r(x, dt) = 1 - dt beta ((x - x0)/(x1 - x0))^2 inside the zone, 1
 // outside; clamped at 0 so a long step cannot reverse a velocity.
 double damping_factor(const DampingZone& zone, double x, double dt);
