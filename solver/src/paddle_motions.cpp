@@ -82,7 +82,7 @@ void PaddleMotion::observe(const SimulationView& sim) const {
   if (!absorption_) return;
   Absorption& a = *absorption_;
   const double t = sim.time();
-  const double probe_x = a.face_x + swl_displacement(t).value + a.absorber.settings().probe_distance;
+  const double probe_x = a.face_x + a.absorber.settings().probe_distance;
   const double surface = sim.surface_elevation(probe_x);
   if (!a.has_reference) {
     // The lattice's kernel-sum surface sits a fraction of dx off the still-water line.

@@ -120,6 +120,19 @@ bool read_irregular(FieldReader& r, double depth, double g, Target& t) {
   return true;
 }
 
+// The paddle's largest displacement at the still-water level: the sum of
+// the component amplitudes.
+double swl_stroke(PaddleKind kind, const Target& t) {
+  double stroke = 0;
+  auto add = [&](double height, double kd) {
+    stroke += kind == PaddleKind::flap ? waves::flap_component_amplitude(height, kd)
+                                       : waves::piston_component_amplitude(height, kd);
+  };
+  if (t.regular) add(t.wave.height, t.wave.kd());
+  for (const auto& comp : t.sea.components) add(2 * comp.amplitude, comp.wave_number * t.depth);
+  return stroke;
+}
+
 // How far the paddle's front reaches towards +x at its largest stroke.
 double paddle_reach(const Case& c, const Paddle& p, const Target& t) {
   const auto& wall = c.walls[p.wall];
@@ -128,13 +141,7 @@ double paddle_reach(const Case& c, const Paddle& p, const Target& t) {
     front = std::max(front, q.x);
     arm = std::max(arm, norm(q - p.motion->hinge()));
   }
-  double stroke = 0;  // sum of the component amplitudes at the still-water level
-  auto add = [&](double height, double kd) {
-    stroke += p.motion->kind() == PaddleKind::flap ? waves::flap_component_amplitude(height, kd)
-                                                   : waves::piston_component_amplitude(height, kd);
-  };
-  if (t.regular) add(t.wave.height, t.wave.kd());
-  for (const auto& comp : t.sea.components) add(2 * comp.amplitude, comp.wave_number * t.depth);
+  const double stroke = swl_stroke(p.motion->kind(), t);
   if (p.motion->kind() == PaddleKind::piston) return front + stroke;
   return front + arm * std::sin(std::min(std::atan(stroke / t.depth), std::numbers::pi / 2));
 }
@@ -249,8 +256,10 @@ void read_waves_section(FieldReader& r, Case& c) {
 
   const double design_omega =
       t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
-  DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0};
+  DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0, 0};
   design.celerity = waves::phase_celerity(design.wave_number, t.depth, g);
+  // At the crest the flap's face is further out than at the still-water level.
+  design.surface_stroke = swl_stroke(paddles.front().motion->kind(), t) * (1 + 0.5 * t.height / t.depth);
   const auto absorption = read_active_absorption(r, c, paddles.front().motion->kind(), design);
   double reach = -inf;
   for (auto& p : paddles) {

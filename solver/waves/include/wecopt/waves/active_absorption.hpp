@@ -16,9 +16,9 @@
 // design frequency G is exact for any depth, which matters in deep tanks
 // such as Table 3.1's (kd = 2 pi).
 //
-// The elevation is measured at a probe ahead of the paddle (clear of its
-// kernel support), so the reflected wave seen there reaches the paddle
-// probe_distance / c later, and the target wave made at the paddle reaches
+// The elevation is measured at a probe that stands still ahead of the
+// paddle's largest stroke (clear of its kernel support), so the reflected
+// wave seen there reaches the paddle probe_distance / c later, and the target wave made at the paddle reaches
 // the probe as late: both are delayed, which keeps the correction in phase.
 // A first-order low-pass takes out the particle noise of the measurement.
 // The reflected elevation's mean over the last design period is taken out
@@ -35,7 +35,7 @@ namespace wecopt::waves {
 
 struct AbsorberSettings {
   double gain = 0;            // G (1/s): paddle velocity per metre of reflected elevation
-  double probe_distance = 0;  // m, from the paddle's face at the still-water level
+  double probe_distance = 0;  // m, from the paddle's face at rest to the probe
   double celerity = 0;        // m/s, phase speed at the design frequency
   double filter_time = 0;     // s, of the low-pass on the measured elevation
   double drift_time = 0;      // s, over which the correction's displacement relaxes
