@@ -19,13 +19,8 @@ std::optional<waves::AbsorberSettings> read_active_absorption(FieldReader& r, co
     // missing fluid would lower the kernel-sum surface there.
     const double support = 3 * c.smoothing_length();
     waves::AbsorberSettings s;
-    // A probe that rode with the paddle would sample the wave's slope times
-    // the paddle's displacement, whose mean G a^2 k / (2 omega) (0.15 m on
-    // the OWC's flap) the controller read as a reflected wave and
-    // integrated into a drift; so it stands at a fixed x, past the stroke.
-    s.probe_distance =
-        wave.surface_stroke + a.number("probe_distance", support + c.dx, support, wavelength / 4);
-    s.filter_time = a.number("filter_time", period / 40, 0.0, period / 4);
+    s.probe_distance = a.number("probe_distance", support + c.dx, support, wavelength / 4);
+    s.filter_time = a.number("filter_time", period / 100, 0.0, period / 4);
     s.drift_time = a.number("drift_time", 5 * period, period, 1e5);
     s.celerity = wave.celerity;
     s.period = period;

@@ -13,13 +13,11 @@ struct Case;
 // The design wave the gain is tuned to: the regular wave, or a sea's peak.
 struct DesignWave {
   double omega = 0, wave_number = 0, depth = 0, celerity = 0;
-  double surface_stroke = 0;  // the paddle's largest displacement at the free surface
 };
 
 // Reads `"active_absorption": {"probe_distance": m, "filter_time": s,
 // "drift_time": s}` if the section has it (all fields optional).
-// probe_distance is the probe's clearance ahead of the paddle's largest
-// stroke; the probe stands still there.
+// probe_distance is from the paddle's face, with which the probe rides.
 std::optional<waves::AbsorberSettings> read_active_absorption(FieldReader& r, const Case& c, PaddleKind kind,
                                                               const DesignWave& wave);
 

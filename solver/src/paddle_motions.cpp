@@ -82,7 +82,8 @@ void PaddleMotion::observe(const SimulationView& sim) const {
   if (!absorption_) return;
   Absorption& a = *absorption_;
   const double t = sim.time();
-  const double probe_x = a.face_x + a.absorber.settings().probe_distance;
+  const double displacement = swl_displacement(t).value;
+  const double probe_x = a.face_x + displacement + a.absorber.settings().probe_distance;
   const double surface = sim.surface_elevation(probe_x);
   if (!a.has_reference) {
     // The lattice's kernel-sum surface sits a fraction of dx off the still-water line.
@@ -90,7 +91,7 @@ void PaddleMotion::observe(const SimulationView& sim) const {
     a.has_reference = true;
   }
   const double eta = std::isfinite(surface) ? surface - a.reference : 0.0;
-  a.absorber.observe(t, eta, target_swl_displacement(a.absorber.target_time(t)).rate);
+  a.absorber.observe(t, eta, displacement, target_swl_displacement(a.absorber.target_time(t)).rate);
 }
 
 void PaddleMotion::save(std::ostream& out) const {

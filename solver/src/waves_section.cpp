@@ -256,10 +256,8 @@ void read_waves_section(FieldReader& r, Case& c) {
 
   const double design_omega =
       t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
-  DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0, 0};
+  DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0};
   design.celerity = waves::phase_celerity(design.wave_number, t.depth, g);
-  // At the crest the flap's face is further out than at the still-water level.
-  design.surface_stroke = swl_stroke(paddles.front().motion->kind(), t) * (1 + 0.5 * t.height / t.depth);
   const auto absorption = read_active_absorption(r, c, paddles.front().motion->kind(), design);
   double reach = -inf;
   for (auto& p : paddles) {

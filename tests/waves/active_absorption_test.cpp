@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <cstdio>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -23,7 +24,7 @@ struct Tank {
     s.gain = gain;
     s.probe_distance = 0.05;
     s.celerity = c;
-    s.filter_time = (2 * std::numbers::pi / omega) / 40;
+    s.filter_time = (2 * std::numbers::pi / omega) / 100;
     s.drift_time = 5 * (2 * std::numbers::pi / omega);
     s.period = 2 * std::numbers::pi / omega;
     return s;
@@ -49,29 +50,54 @@ TEST(ActiveAbsorption, TheWaveThePaddleMakesNeedsNoCorrection) {
   for (double t = 0; t < 12; t += dt) {
     // The probe sees the paddle's wave once it has travelled there.
     const double eta = paddle_velocity(t - tank.settings(gain).probe_distance / tank.c) / gain;
-    a.observe(t, eta, paddle_velocity(a.target_time(t)));
+    a.observe(t, eta, 0.0, paddle_velocity(a.target_time(t)));
   }
   // Only the low-pass's small lag against the delayed target is left.
   EXPECT_LT(std::abs(a.correction(12).value), 0.02 * amplitude);
   EXPECT_LT(std::abs(a.reflected_elevation()), 0.03 * amplitude);
 }
 
-TEST(ActiveAbsorption, AReflectedWaveIsAnsweredWithMinusGainTimesItsElevationAtThePaddle) {
+TEST(ActiveAbsorption, AReflectedWaveIsAnsweredWithMinusGainTimesItsElevation) {
   const Tank tank;
   const double gain = flap_absorption_gain(tank.omega, tank.k * tank.depth);
-  const auto s = tank.settings(gain);
-  ActiveAbsorber a(s);
-  const double ar = 0.01, dt = 5e-4, delay = s.probe_distance / s.celerity;
-  // A reflected wave travelling towards the paddle (-x): at the probe now, at the paddle `delay` later.
-  auto reflected_at_paddle = [&](double t) { return ar * std::cos(tank.omega * (t - delay)); };
+  ActiveAbsorber a(tank.settings(gain));
+  const double ar = 0.01, dt = 5e-4;
+  auto reflected = [&](double t) { return ar * std::cos(tank.omega * t); };
   double max_error = 0;
   for (double t = 0; t < 20; t += dt) {
-    a.observe(t, ar * std::cos(tank.omega * t), 0.0);
-    if (t > 15) max_error = std::max(max_error, std::abs(a.correction(t).rate + gain * reflected_at_paddle(t)));
+    a.observe(t, reflected(t), 0.0, 0.0);
+    if (t > 15) max_error = std::max(max_error, std::abs(a.correction(t).rate + gain * reflected(t)));
   }
-  // Band fixed before the run: the low-pass (1.2 % in amplitude) and the
-  // drift relaxation (3 % in quadrature) leave under 5 % of G a_r.
-  EXPECT_LT(max_error, 0.05 * gain * ar);
+  // Band: the low-pass lags by atan(omega T / 100) = 3.6 degrees (6.3 % of
+  // G a_r), the drift relaxation adds 3 % in quadrature: under 8 %.
+  EXPECT_LT(max_error, 0.08 * gain * ar);
+}
+
+TEST(ActiveAbsorption, ARidingProbeDoesNotReadItsOwnMotionAsAReflection) {
+  // The probe rides X(t) ahead on a progressive wave eta = a cos(k x - w t)
+  // that the paddle makes exactly: without the slope term it would read a
+  // mean of a k X_0 / 2, integrated into a drift.
+  const Tank tank;
+  const double gain = piston_absorption_gain(tank.omega, tank.k * tank.depth);
+  const auto s = tank.settings(gain);
+  ActiveAbsorber a(s);
+  const double amplitude = 0.02, stroke = gain * amplitude / tank.omega;  // X = X0 sin(w t), U = G eta
+  double largest = 0;
+  for (double t = 0; t < 30; t += 5e-4) {
+    const double x = s.probe_distance + stroke * std::sin(tank.omega * t);
+    const double eta = amplitude * std::cos(tank.k * x - tank.omega * t);
+    a.observe(t, eta, stroke * std::sin(tank.omega * t),
+              gain * amplitude * std::cos(tank.omega * a.target_time(t)));
+    if (t > 10) largest = std::max(largest, std::abs(a.correction(t).value));
+  }
+  // X d(eta)/dx is a k X0 / 2 (1 - cos 2 w t) here. Its mean the running mean
+  // would take out anyway; its second harmonic it would not, and integrated
+  // into the paddle that is G a k X0 / (4 w). With the slope term what is
+  // left is of higher order in k X0: under 0.3 of that.
+  const double second_harmonic = gain * amplitude * tank.k * stroke / (4 * tank.omega);
+  std::printf("largest correction %.3g m; the riding probe's second harmonic alone %.3g m\n", largest,
+              second_harmonic);
+  EXPECT_LT(largest, 0.3 * second_harmonic);
 }
 
 TEST(ActiveAbsorption, AMeanLevelOffsetDoesNotMakeThePaddleWander) {
@@ -84,7 +110,7 @@ TEST(ActiveAbsorption, AMeanLevelOffsetDoesNotMakeThePaddleWander) {
   for (double t = 0; t < 100; t += 1e-3) {
     // A level that rises by `offset` over 5 s and stays: only its rise, over the
     // period the running mean lags it, reaches the paddle.
-    a.observe(t, offset * std::min(1.0, t / 5), 0.0);
+    a.observe(t, offset * std::min(1.0, t / 5), 0.0, 0.0);
     largest = std::max(largest, std::abs(a.correction(t).value));
   }
   // While the level rises the mean over one period lags it by offset T / 10 s,
@@ -99,13 +125,13 @@ TEST(ActiveAbsorption, ACheckpointRestoresTheControllerExactly) {
   const Tank tank;
   const double gain = piston_absorption_gain(tank.omega, tank.k * tank.depth);
   ActiveAbsorber a(tank.settings(gain)), b(tank.settings(gain));
-  for (double t = 0; t < 3; t += 1e-3) a.observe(t, 0.01 * std::sin(5 * t), 0.0);
+  for (double t = 0; t < 3; t += 1e-3) a.observe(t, 0.01 * std::sin(5 * t), 0.0, 0.0);
   std::stringstream buffer;
   a.save(buffer);
   b.load(buffer);
   for (double t = 3; t < 4; t += 1e-3) {
-    a.observe(t, 0.01 * std::sin(5 * t), 0.0);
-    b.observe(t, 0.01 * std::sin(5 * t), 0.0);
+    a.observe(t, 0.01 * std::sin(5 * t), 0.0, 0.0);
+    b.observe(t, 0.01 * std::sin(5 * t), 0.0, 0.0);
   }
   EXPECT_EQ(a.correction(4.0005).value, b.correction(4.0005).value);
   EXPECT_EQ(a.correction(4.0005).rate, b.correction(4.0005).rate);

@@ -28,7 +28,8 @@ ActiveAbsorber::ActiveAbsorber(AbsorberSettings s) : s_(s) {
 
 double ActiveAbsorber::target_time(double t) const { return t - s_.probe_distance / s_.celerity - s_.filter_time; }
 
-void ActiveAbsorber::observe(double t, double eta_measured, double target_paddle_velocity) {
+void ActiveAbsorber::observe(double t, double eta_measured, double probe_displacement,
+                             double target_paddle_velocity) {
   if (!started_) {
     started_ = true;
     t_ = t;
@@ -38,9 +39,15 @@ void ActiveAbsorber::observe(double t, double eta_measured, double target_paddle
   const double dt = t - t_;
   // The correction's displacement follows the velocity it was given for this interval.
   displacement_ += velocity_ * dt;
+  const double before = eta_filtered_;
   if (dt > 0) eta_filtered_ += (eta_measured - eta_filtered_) * dt / (s_.filter_time + dt);
   t_ = t;
-  const double raw = eta_filtered_ - target_paddle_velocity / s_.gain;
+  // The probe rides with the paddle, X ahead of where the wave is made: to
+  // first order it reads eta + X d(eta)/dx = eta - X (d(eta)/dt) / c, whose
+  // mean G a^2 k / (2 omega) would otherwise be read as a reflection.
+  const double rate = dt > 0 ? (eta_filtered_ - before) / dt : 0.0;
+  const double at_fixed_point = eta_filtered_ + probe_displacement * rate / s_.celerity;
+  const double raw = at_fixed_point - target_paddle_velocity / s_.gain;
   last_period_.emplace_back(t, raw * dt);
   last_period_sum_ += raw * dt;
   while (last_period_.front().first < t - s_.period) {
@@ -49,17 +56,11 @@ void ActiveAbsorber::observe(double t, double eta_measured, double target_paddle
   }
   const double span = std::min(s_.period, t - first_t_);
   eta_reflected_ = raw - (span > 0 ? last_period_sum_ / span : 0.0);
-  // Seen at the probe (at t - filter_time, for the low-pass), at the paddle
-  // probe_distance / c later.
-  on_the_way_.emplace_back(t - s_.filter_time + s_.probe_distance / s_.celerity, eta_reflected_);
-  double arriving = on_the_way_.front().second;
-  while (!on_the_way_.empty() && on_the_way_.front().first <= t) {
-    arriving = on_the_way_.front().second;
-    on_the_way_.pop_front();
-  }
-  if (on_the_way_.empty()) on_the_way_.emplace_back(t, arriving);
+  // Acted on at once: the probe is within a few kernel radii of the paddle,
+  // and a delay inside the loop (the paddle's own correction wave reaches
+  // the probe and comes back through the controller) makes it ring.
   const double previous = velocity_;
-  velocity_ = -s_.gain * arriving - displacement_ / s_.drift_time;
+  velocity_ = -s_.gain * eta_reflected_ - displacement_ / s_.drift_time;
   acceleration_ = dt > 0 ? (velocity_ - previous) / dt : 0;
 }
 
@@ -82,25 +83,21 @@ void get(std::istream& i, T& v) {
 void ActiveAbsorber::save(std::ostream& out) const {
   put(out, started_), put(out, t_), put(out, displacement_), put(out, velocity_), put(out, acceleration_);
   put(out, eta_filtered_), put(out, eta_reflected_), put(out, first_t_), put(out, last_period_sum_);
-  for (const auto* q : {&on_the_way_, &last_period_}) {
-    const std::uint64_t n = q->size();
-    put(out, n);
-    for (const auto& [a, b] : *q) put(out, a), put(out, b);
-  }
+  const std::uint64_t n = last_period_.size();
+  put(out, n);
+  for (const auto& [a, b] : last_period_) put(out, a), put(out, b);
 }
 
 void ActiveAbsorber::load(std::istream& in) {
   get(in, started_), get(in, t_), get(in, displacement_), get(in, velocity_), get(in, acceleration_);
   get(in, eta_filtered_), get(in, eta_reflected_), get(in, first_t_), get(in, last_period_sum_);
-  for (auto* q : {&on_the_way_, &last_period_}) {
-    std::uint64_t n = 0;
-    get(in, n);
-    q->clear();
-    for (std::uint64_t k = 0; k < n && in; ++k) {
-      double a = 0, b = 0;
-      get(in, a), get(in, b);
-      q->emplace_back(a, b);
-    }
+  std::uint64_t n = 0;
+  get(in, n);
+  last_period_.clear();
+  for (std::uint64_t k = 0; k < n && in; ++k) {
+    double a = 0, b = 0;
+    get(in, a), get(in, b);
+    last_period_.emplace_back(a, b);
   }
 }
 

@@ -16,10 +16,18 @@
 // design frequency G is exact for any depth, which matters in deep tanks
 // such as Table 3.1's (kd = 2 pi).
 //
-// The elevation is measured at a probe that stands still ahead of the
-// paddle's largest stroke (clear of its kernel support), so the reflected
-// wave seen there reaches the paddle probe_distance / c later, and the target wave made at the paddle reaches
-// the probe as late: both are delayed, which keeps the correction in phase.
+// The elevation is measured at a probe that rides with the paddle, just
+// clear of its kernel support, and is acted on at once: a probe further out
+// puts the wave's travel time inside the loop (the paddle's own correction
+// wave passes the probe and comes back through the controller), and with
+// the gain G(omega) too large for the shorter waves the loop rings, as a
+// first version with a fixed probe 5.6 m ahead of the OWC's flap did at a
+// 2.5 s period. The riding probe reads eta + X d(eta)/dx; with
+// d(eta)/dx = -(d(eta)/dt)/c for the waves leaving the paddle that term is
+// taken out, else its mean G a^2 k / (2 omega) (0.15 m on the OWC's flap)
+// reads as a reflection and the paddle drifts. The target elevation at the
+// probe is the paddle's target velocity over G from probe_distance / c
+// earlier.
 // A first-order low-pass takes out the particle noise of the measurement.
 // The reflected elevation's mean over the last design period is taken out
 // (for a periodic record that removes its mean and nothing else), and the
@@ -35,7 +43,7 @@ namespace wecopt::waves {
 
 struct AbsorberSettings {
   double gain = 0;            // G (1/s): paddle velocity per metre of reflected elevation
-  double probe_distance = 0;  // m, from the paddle's face at rest to the probe
+  double probe_distance = 0;  // m, from the paddle's face to the probe, which rides with it
   double celerity = 0;        // m/s, phase speed at the design frequency
   double filter_time = 0;     // s, of the low-pass on the measured elevation
   double drift_time = 0;      // s, over which the correction's displacement relaxes
@@ -55,9 +63,10 @@ class ActiveAbsorber {
   // low-pass lags by about its time constant.
   double target_time(double t) const;
   // After a step ends at time t: the elevation at the probe (from still
-  // water), and the still-water-level velocity of the paddle's own target
-  // motion at target_time(t).
-  void observe(double t, double eta_measured, double target_paddle_velocity);
+  // water), the probe's (the paddle's) displacement from its rest position,
+  // and the still-water-level velocity of the paddle's own target motion at
+  // target_time(t).
+  void observe(double t, double eta_measured, double probe_displacement, double target_paddle_velocity);
 
   // The correction to the paddle's still-water-level displacement at a time
   // t' >= the last observation: its value, rate and acceleration. It is
@@ -81,8 +90,6 @@ class ActiveAbsorber {
   double acceleration_ = 0;    // change of velocity_ per time at the last update
   double eta_filtered_ = 0;    // low-passed measured elevation
   double eta_reflected_ = 0;
-  // eta_r at the probe, kept for probe_distance / c: it acts when it reaches the paddle.
-  std::deque<std::pair<double, double>> on_the_way_;
   // (t, eta_r dt) over the last period, and their sum: the running mean.
   std::deque<std::pair<double, double>> last_period_;
   double last_period_sum_ = 0;
