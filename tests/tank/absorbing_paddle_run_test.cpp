@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tank_case.hpp"
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/run.hpp"
@@ -42,25 +43,21 @@ constexpr double depth = 0.25, period = 0.6, height = 0.05, dx = 0.0125;
 
 double antinode_peak_to_peak(bool absorbing) {
   const auto wave = waves::RegularWave::from_period(height, period, depth);
-  const double length = wave.wavelength(), top = 3 * depth;
+  const double length = wave.wavelength();
   nlohmann::json waves_section = {{"regular", {{"height", height}, {"period", period}}},
                                   {"min_particles_per_height", 4}};
   if (absorbing) waves_section["active_absorption"] = nlohmann::json::object();
-  const nlohmann::json j = {
-      {"name", absorbing ? "absorbing_flap" : "reflecting_flap"},
-      {"dx", dx},
-      {"end_time", 6.0},
-      {"write_snapshots", false},
-      {"walls",
-       {{{"name", "flap"},
-         {"polygon", {{-4 * dx, 0}, {0, 0}, {0, top}, {-4 * dx, top}}},
-         {"motion", {{"type", "flap"}, {"hinge", {0, 0}}}}},
-        {{"name", "bottom_and_end_wall"},
-         {"polyline", {{-8 * dx, 0}, {length, 0}, {length, top}}},
-         {"solid_side", "right"}}}},
-      {"fluid_regions", {{{"polygon", {{0, 0}, {length, 0}, {length, depth}, {0, depth}}}}}},
-      {"gauges", {{{"name", "antinode"}, {"kind", "elevation"}, {"x", length / 2}}}},
-      {"waves", waves_section}};
+  TankShape shape;
+  shape.dx = dx, shape.depth = depth, shape.end_time = 6.0;
+  // The CI tank with its beach replaced by a vertical wall at x = L.
+  auto j = flap_tank_json(shape, waves_section);
+  const double top = j["walls"][0]["polygon"][2][1];
+  j["name"] = absorbing ? "absorbing_flap" : "reflecting_flap";
+  j["walls"][1] = {{"name", "bottom_and_end_wall"},
+                   {"polyline", {{-8 * dx, 0}, {length, 0}, {length, top}}},
+                   {"solid_side", "right"}};
+  j["fluid_regions"] = {{{"polygon", {{0, 0}, {length, 0}, {length, depth}, {0, depth}}}}};
+  j["gauges"] = {{{"name", "antinode"}, {"kind", "elevation"}, {"x", length / 2}}};
   register_wave_tank();
   const Case c = parse_case(j);
   const auto dir = std::filesystem::temp_directory_path() /
