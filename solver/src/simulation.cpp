@@ -257,15 +257,6 @@ double Simulation::kinetic_energy() const {
   return e;
 }
 
-double Simulation::max_density_deviation() const {
-  double d = 0;
-  const std::size_t n = p_.size();
-#pragma omp parallel for schedule(static) reduction(max : d)
-  for (std::size_t i = 0; i < n; ++i)
-    if (p_.kind[i] == ParticleKind::fluid) d = std::max(d, std::abs(p_.rho[i] / eos_.rho0 - 1));
-  return d;
-}
-
 std::size_t Simulation::bytes_per_particle() const {
   // 3 scratch, p / rho^2, fluid weight; in float, six float copies for the pair sweeps
   return p_.bytes_per_particle() + search_.bytes_per_particle() + 5 * sizeof(real) +

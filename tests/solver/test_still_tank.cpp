@@ -55,7 +55,7 @@ StillTankRun run_still_tank(double artificial_viscosity) {
   std::printf("alpha %.2f: bottom pressure %.1f Pa, hydrostatic %.1f Pa (%.2f %%); KE peak %.3g J/m, "
               "late max %.3g J/m, late rms speed %.3g m/s; max |rho / rho0 - 1| %.3g at the end\n",
               artificial_viscosity, r.p_bottom, r.expected, 100 * (r.p_bottom / r.expected - 1), ke_peak,
-              ke_late_max, r.v_rms_late, sim.max_density_deviation());
+              ke_late_max, r.v_rms_late, sim.density_deviation());
   return r;
 }
 }  // namespace

@@ -60,7 +60,6 @@ class Simulation final : public SimulationView {
   std::size_t fluid_count() const { return n_fluid_; }
   std::size_t lost_count() const { return n_lost_; }
   double kinetic_energy() const;  // of the fluid, J per metre of width
-  double max_density_deviation() const;  // max |rho / rho0 - 1| over the fluid
   // The density guard (numerics.density_guard): the deviation at the last
   // step, its peak over this run, and when it first passed the limit (-1: never).
   double density_deviation() const { return density_deviation_; }
