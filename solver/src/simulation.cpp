@@ -228,7 +228,9 @@ void Simulation::mark_lost_and_check() {
                                             std::to_string(nan_at) + ")");
   const std::size_t fluid_total = n_fluid_ + n_lost_;
   if (n_lost_ > std::max<std::size_t>(10, fluid_total / 200))
-    throw SimulationError(step_, time_, std::to_string(n_lost_) + " fluid particles left the domain");
+    throw SimulationError(step_, time_,
+                          std::to_string(n_lost_) + " fluid particles left the domain (" +
+                              std::to_string(lost_through_top()) + " of them through its top, as spray)");
   const auto& nm = case_.numerics;
   if (nm.density_guard != "off" && deviation > nm.density_guard_limit && density_guard_tripped_at_ < 0) {
     density_guard_tripped_at_ = time_;
@@ -255,6 +257,14 @@ double Simulation::kinetic_energy() const {
   for (std::size_t i = 0; i < n; ++i)
     if (p_.kind[i] == ParticleKind::fluid) e += 0.5 * mass_ * (p_.u[i] * p_.u[i] + p_.w[i] * p_.w[i]);
   return e;
+}
+
+std::size_t Simulation::lost_through_top() const {
+  std::size_t count = 0;
+  const real top = case_.domain_max->z;
+  for (std::size_t i = 0; i < p_.size(); ++i)
+    if (p_.kind[i] == ParticleKind::lost && p_.z[i] > top) ++count;
+  return count;
 }
 
 std::size_t Simulation::bytes_per_particle() const {

@@ -59,6 +59,9 @@ class Simulation final : public SimulationView {
   const PassTimes& pass_times() const { return times_; }
   std::size_t fluid_count() const { return n_fluid_; }
   std::size_t lost_count() const { return n_lost_; }
+  // Of those, how many left through the domain's top: spray thrown above
+  // every wall, not fluid that got through one.
+  std::size_t lost_through_top() const;
   double kinetic_energy() const;  // of the fluid, J per metre of width
   // The density guard (numerics.density_guard): the deviation at the last
   // step, its peak over this run, and when it first passed the limit (-1: never).
