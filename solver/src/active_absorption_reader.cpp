@@ -1,7 +1,6 @@
 #include "active_absorption_reader.hpp"
 
 #include <numbers>
-#include <sstream>
 
 #include "wecopt/solver/case.hpp"
 #include "wecopt/solver/field_reader.hpp"

@@ -72,10 +72,7 @@ waves::WallPointKinematics PaddleMotion::at(Vec2 r0, double t) const {
 
 std::shared_ptr<const WallMotion> PaddleMotion::instance_for_simulation() const {
   if (!absorption_) return nullptr;
-  auto m = std::make_shared<PaddleMotion>(*this);
-  m->absorption_ = std::make_shared<Absorption>(Absorption{waves::ActiveAbsorber(absorption_->absorber.settings()),
-                                                           absorption_->face_x, absorption_->still_water_z});
-  return m;
+  return absorbing(absorption_->absorber.settings(), absorption_->face_x, absorption_->still_water_z);
 }
 
 void PaddleMotion::observe(const SimulationView& sim) const {

@@ -254,6 +254,8 @@ void read_waves_section(FieldReader& r, Case& c) {
   }
   check_target(r, c, t, regular ? "regular" : "irregular", allow_breaking, per_height);
 
+  // The regular wave's, or the sea's peak: the paddles' ramp rate, the
+  // absorption's tuning and the energy windows' group velocity.
   const double design_omega =
       t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
   DesignWave design{design_omega, waves::wave_number(design_omega, t.depth, g), t.depth, 0};
@@ -262,13 +264,12 @@ void read_waves_section(FieldReader& r, Case& c) {
   double reach = -inf;
   for (auto& p : paddles) {
     const Eigen::Vector2d hinge(p.motion->hinge().x, p.motion->hinge().z);
-    const double ramp = t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
     if (p.motion->kind() == PaddleKind::flap)
       p.motion = t.regular ? p.motion->driven_by(waves::FlapPaddle::regular(t.wave, hinge, kinematics))
-                           : p.motion->driven_by(waves::FlapPaddle::irregular(t.sea, hinge, ramp, kinematics));
+                           : p.motion->driven_by(waves::FlapPaddle::irregular(t.sea, hinge, design_omega, kinematics));
     else
       p.motion = t.regular ? p.motion->driven_by(waves::PistonPaddle::regular(t.wave))
-                           : p.motion->driven_by(waves::PistonPaddle::irregular(t.sea, ramp));
+                           : p.motion->driven_by(waves::PistonPaddle::irregular(t.sea, design_omega));
     if (absorption) p.motion = p.motion->absorbing(*absorption, c.walls[p.wall].points.front().x, water.z_max);
     c.walls[p.wall].motion = p.motion;
     reach = std::max(reach, paddle_reach(c, p, t));
@@ -304,9 +305,8 @@ void read_waves_section(FieldReader& r, Case& c) {
   figures["g"] = g;
   read_damping_zones(r, c, water, reach);
   check_gauges(r, c, water, reach);
-  const double peak_omega = t.regular ? t.wave.omega : 2 * std::numbers::pi * t.figures["peak_frequency_hz"].get<double>();
   read_energy_windows(r, c, water, t, figures["paddle_x"].get<double>(),
-                      waves::group_velocity(waves::wave_number(peak_omega, t.depth, g), t.depth, g), figures);
+                      waves::group_velocity(design.wave_number, t.depth, g), figures);
   const std::size_t wall = paddles.front().wall;
   const bool absorbs = absorption.has_value();
   c.monitors.push_back([wall, absorbs, figures](const Case&) { return make_paddle_monitor(wall, absorbs, figures); });
