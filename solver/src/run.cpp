@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wecopt/solver/error.hpp"
+#include "wecopt/solver/fluid_energy_monitor.hpp"
 #include "wecopt/solver/gauges.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/simulation.hpp"
@@ -166,6 +167,7 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
   std::vector<std::shared_ptr<Monitor>> monitors;
   for (const auto& g : c.gauges) monitors.push_back(make_gauge(g));
   for (const auto& make : c.monitors) monitors.push_back(make(c));
+  monitors.push_back(make_fluid_energy_monitor());
 
   // The checkpoint decides how many snapshots stay valid: read it first.
   Schedule schedule;

@@ -1,0 +1,88 @@
+#include "wecopt/solver/fluid_energy_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "wecopt/solver/simulation_view.hpp"
+
+namespace wecopt {
+
+namespace {
+
+enum Column { time_s, kinetic, noise, potential, centre_z };
+
+class FluidEnergyMonitor final : public SeriesMonitor {
+ public:
+  FluidEnergyMonitor() {
+    series_ = {{"time", "s", {}},
+               {"kinetic", "J/m", {}},
+               {"noise_kinetic", "J/m", {}},
+               {"potential", "J/m", {}},
+               {"centre_of_mass_z", "m", {}}};
+  }
+  std::string name() const override { return "fluid_energy"; }
+
+  void sample(const SimulationView& sim) override {
+    const auto& p = sim.particles();
+    const auto& c = sim.case_spec();
+    const double m = c.particle_mass(), g = std::abs(c.gravity.z);
+    double ke = 0, ke_noise = 0, sum_z = 0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.kind[i] != ParticleKind::fluid) continue;
+      ke += p.u[i] * p.u[i] + p.w[i] * p.w[i];
+      ke_noise += p.du[i] * p.du[i] + p.dw[i] * p.dw[i];
+      sum_z += p.z[i];
+      ++n;
+    }
+    const double zc = n ? sum_z / static_cast<double>(n) : 0;
+    // Against the first sample's m g sum z, over the particles still in the
+    // fluid: a lost particle takes its height with it.
+    if (series_[time_s].values.empty()) reference_z_ = zc;
+    series_[time_s].values.push_back(sim.time());
+    series_[kinetic].values.push_back(0.5 * m * ke);
+    series_[noise].values.push_back(0.5 * m * ke_noise);
+    series_[potential].values.push_back(m * g * static_cast<double>(n) * (zc - reference_z_));
+    series_[centre_z].values.push_back(zc);
+  }
+
+  void restore_series(const std::vector<Series>& s) override {
+    series_ = s;
+    if (!series_[centre_z].values.empty()) reference_z_ = series_[centre_z].values.front();
+  }
+
+  nlohmann::json figures() const override {
+    const auto& t = series_[time_s].values;
+    if (t.empty()) return {{"kind", "fluid_energy"}};
+    const auto& ke = series_[kinetic].values;
+    const auto& kn = series_[noise].values;
+    const auto& zc = series_[centre_z].values;
+    const double mean_ke = time_mean(ke), mean_noise = time_mean(kn);
+    return {{"kind", "fluid_energy"},
+            {"peak_kinetic", *std::max_element(ke.begin(), ke.end())},
+            {"peak_noise_kinetic", *std::max_element(kn.begin(), kn.end())},
+            {"final_kinetic", ke.back()},
+            {"final_noise_kinetic", kn.back()},
+            {"time_mean_kinetic", mean_ke},
+            {"time_mean_noise_kinetic", mean_noise},
+            {"noise_share", mean_ke > 0 ? mean_noise / mean_ke : 0.0},
+            {"centre_of_mass_rise", zc.back() - zc.front()}};
+  }
+
+ private:
+  // Trapezoidal mean over the record (samples may be unevenly spaced).
+  double time_mean(const std::vector<double>& v) const {
+    const auto& t = series_[time_s].values;
+    if (t.size() < 2) return v.empty() ? 0 : v.front();
+    double s = 0;
+    for (std::size_t k = 1; k < t.size(); ++k) s += 0.5 * (v[k] + v[k - 1]) * (t[k] - t[k - 1]);
+    return s / (t.back() - t.front());
+  }
+  double reference_z_ = 0;
+};
+
+}  // namespace
+
+std::shared_ptr<Monitor> make_fluid_energy_monitor() { return std::make_shared<FluidEnergyMonitor>(); }
+
+}  // namespace wecopt
