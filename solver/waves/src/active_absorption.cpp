@@ -48,7 +48,7 @@ void ActiveAbsorber::observe(double t, double eta_measured, double probe_displac
   const double rate = dt > 0 ? (eta_filtered_ - before) / dt : 0.0;
   const double at_fixed_point = eta_filtered_ + probe_displacement * rate / s_.celerity;
   const double raw = at_fixed_point - target_paddle_velocity / s_.gain;
-  last_period_.emplace_back(t, raw * dt);
+  last_period_.push_back({t, raw * dt});
   last_period_sum_ += raw * dt;
   while (last_period_.front().first < t - s_.period) {
     last_period_sum_ -= last_period_.front().second;
@@ -85,7 +85,7 @@ void ActiveAbsorber::save(std::ostream& out) const {
   put(out, eta_filtered_), put(out, eta_reflected_), put(out, first_t_), put(out, last_period_sum_);
   const std::uint64_t n = last_period_.size();
   put(out, n);
-  for (const auto& [a, b] : last_period_) put(out, a), put(out, b);
+  for (std::size_t k = 0; k < n; ++k) put(out, last_period_[k].first), put(out, last_period_[k].second);
 }
 
 void ActiveAbsorber::load(std::istream& in) {
@@ -97,7 +97,7 @@ void ActiveAbsorber::load(std::istream& in) {
   for (std::uint64_t k = 0; k < n && in; ++k) {
     double a = 0, b = 0;
     get(in, a), get(in, b);
-    last_period_.emplace_back(a, b);
+    last_period_.push_back({a, b});
   }
 }
 

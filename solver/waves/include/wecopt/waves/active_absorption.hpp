@@ -34,8 +34,10 @@
 // correction's displacement relaxes to zero over drift_time: the paddle
 // must not wander off with the mean level near it (set-down, mass
 // transport, the settling of the lattice), which no wave carries.
-#include <deque>
 #include <iosfwd>
+#include <utility>
+
+#include "wecopt/waves/ring_buffer.hpp"
 
 #include "wecopt/waves/time_signal.hpp"
 
@@ -91,7 +93,7 @@ class ActiveAbsorber {
   double eta_filtered_ = 0;    // low-passed measured elevation
   double eta_reflected_ = 0;
   // (t, eta_r dt) over the last period, and their sum: the running mean.
-  std::deque<std::pair<double, double>> last_period_;
+  RingBuffer<std::pair<double, double>> last_period_;
   double last_period_sum_ = 0;
 };
 
