@@ -1,4 +1,7 @@
 // A study checked against the device table before anything is stored.
+#include <algorithm>
+#include <cstdio>
+
 #include "design_cases.hpp"
 #include "wecopt/optimizer/study_error.hpp"
 #include "wecopt/server/study_engine.hpp"
@@ -6,6 +9,12 @@
 
 namespace wecopt::server {
 namespace {
+
+std::string number_text(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
 
 std::string range_text(const DeviceVariable& v) {
   char buf[96];
@@ -59,6 +68,37 @@ std::string study_field(const std::string& case_field) {
   return "";
 }
 
+// Designs that differ in a length by less than the particle spacing build
+// the same wall particles (walls are laid on the dx lattice), so a study
+// would pay for runs that cannot tell them apart.
+void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& device, double dx,
+                            std::vector<opt::FieldError>& errors) {
+  if (!(dx > 0)) return;
+  char spacing[160];
+  std::snprintf(spacing, sizeof spacing,
+                "the particle spacing dx = %.6g m of the finest resolution: designs closer than one spacing build the "
+                "same walls (refine the resolution or widen the step)",
+                dx);
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    const auto& v = spec.variables[i];
+    const bool length = std::any_of(device.variables.begin(), device.variables.end(),
+                                    [&](const DeviceVariable& d) { return d.name == v.name && d.unit == "m"; });
+    if (!length) continue;
+    const std::string at = "/variables/" + std::to_string(i);
+    if (v.discrete()) {
+      for (std::size_t k = 1; k < v.levels.size(); ++k)
+        if (v.levels[k] - v.levels[k - 1] < dx * (1 - 1e-9)) {
+          errors.push_back({at + "/levels/" + std::to_string(k),
+                            "is " + number_text(v.levels[k] - v.levels[k - 1]) + " m from the level before it, under " +
+                                spacing});
+          break;
+        }
+    } else if (v.step && *v.step < dx * (1 - 1e-9)) {
+      errors.push_back({at + "/step", "is " + number_text(*v.step) + " m, under " + spacing});
+    }
+  }
+}
+
 }  // namespace
 
 std::string driven_study_kind(const opt::StudySpec& spec) {
@@ -99,7 +139,8 @@ opt::StudySpec validate_study(const nlohmann::json& body, int max_cases) {
                                      std::to_string(max_cases) + " per study"});
   if (errors.empty()) {
     try {
-      design_cases(spec, *device, probe_design(spec), spec.resolution.dx_fractions.back());
+      const auto cases = design_cases(spec, *device, probe_design(spec), spec.resolution.dx_fractions.back());
+      if (!cases.empty()) check_steps_against_dx(spec, *device, cases.front().case_json.value("dx", 0.0), errors);
     } catch (const CaseError& e) {
       for (const FieldError& f : e.errors()) {
         if (auto field = study_field(f.field); !field.empty()) errors.push_back({field, f.message});

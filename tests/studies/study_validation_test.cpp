@@ -93,6 +93,28 @@ TEST(StudyValidation, FixedNumericsGoToTheDeviceCase) {
   EXPECT_TRUE(has_error(errors_of(study), "/fixed/numerics/c0_rule", "flow_speed")) << errors_of(study).size();
 }
 
+// At dx = 0.05 d = 0.5 m the chamber's walls are laid on a 0.5 m lattice: a
+// draft 0.1 m deeper moves no wall particle (docs/validation.md measured
+// (3.7, 4.4) and (3.7, 4.5) to five digits alike), so such a step is refused.
+TEST(StudyValidation, ALengthStepFinerThanDxIsRefused) {
+  if (!find_device_builder("owc")) GTEST_SKIP() << "built without the devices module";
+  nlohmann::json study = {{"name", "owc"},
+                          {"device", "owc"},
+                          {"sea_states", {{{"kind", "regular"}, {"H", 2.5}, {"T", 8.0}}}},
+                          {"variables",
+                           {{{"name", "w"}, {"min", 2.3}, {"max", 4.3}, {"step", 0.1}},
+                            {{"name", "y"}, {"levels", {3.0, 3.25, 4.0}}}}},
+                          {"objective", {{"figure", "EEI"}, {"sense", "maximise"}}},
+                          {"resolution", {{"dx", 0.05}}},
+                          {"method", {{"kind", "surrogate"}, {"max_evaluations", 6}, {"initial_points", 4}}}};
+  const auto errors = errors_of(study);
+  EXPECT_TRUE(has_error(errors, "/variables/0/step", "dx = 0.5 m")) << errors.size();
+  EXPECT_TRUE(has_error(errors, "/variables/1/levels/1", "0.25 m from the level before it")) << errors.size();
+  study["variables"][0]["step"] = 0.5;
+  study["variables"][1]["levels"] = {3.0, 3.5, 4.0};
+  EXPECT_TRUE(errors_of(study).empty()) << errors_of(study).front().field << ": " << errors_of(study).front().message;
+}
+
 TEST(StudyValidation, StudyNeedingMoreCasesThanTheServerRunsIsRefused) {
   EXPECT_TRUE(has_error(errors_of(tank_grid(), 5), "/method", "needs up to 6 cases"));
 }
