@@ -1,6 +1,8 @@
 // A study checked against the device table before anything is stored.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "design_cases.hpp"
 #include "wecopt/optimizer/study_error.hpp"
@@ -70,11 +72,16 @@ std::string study_field(const std::string& case_field) {
 
 // Designs that differ in a length by less than the particle spacing build
 // the same wall particles (walls are laid on the dx lattice), so a study
-// would pay for runs that cannot tell them apart.
-void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& device, double dx,
+// would pay for runs that cannot tell them apart. A variable that sets dx
+// itself (the tank's depth, when dx is a fraction of it) is exempt: each of
+// its designs is a different lattice.
+void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& device,
+                            const std::function<double(const std::vector<double>&)>& dx_at,
                             std::vector<opt::FieldError>& errors) {
+  const std::vector<double> probe = probe_design(spec);
+  const double dx = dx_at(probe);
   if (!(dx > 0)) return;
-  char spacing[160];
+  char spacing[200];
   std::snprintf(spacing, sizeof spacing,
                 "the particle spacing dx = %.6g m of the finest resolution: designs closer than one spacing build the "
                 "same walls (refine the resolution or widen the step)",
@@ -84,6 +91,14 @@ void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& dev
     const bool length = std::any_of(device.variables.begin(), device.variables.end(),
                                     [&](const DeviceVariable& d) { return d.name == v.name && d.unit == "m"; });
     if (!length) continue;
+    std::vector<double> moved = probe;
+    moved[i] = v.max;
+    try {
+      if (std::abs(dx_at(moved) - dx) > 1e-12 * dx) continue;
+    } catch (const CaseError&) {
+      // That design is refused on its own (e.g. one chamfer leg without the
+      // other); dx is then read as the probe's.
+    }
     const std::string at = "/variables/" + std::to_string(i);
     if (v.discrete()) {
       for (std::size_t k = 1; k < v.levels.size(); ++k)
@@ -139,8 +154,12 @@ opt::StudySpec validate_study(const nlohmann::json& body, int max_cases) {
                                      std::to_string(max_cases) + " per study"});
   if (errors.empty()) {
     try {
-      const auto cases = design_cases(spec, *device, probe_design(spec), spec.resolution.dx_fractions.back());
-      if (!cases.empty()) check_steps_against_dx(spec, *device, cases.front().case_json.value("dx", 0.0), errors);
+      const double finest = spec.resolution.dx_fractions.back();
+      const auto dx_at = [&](const std::vector<double>& x) {
+        const auto cases = design_cases(spec, *device, x, finest);
+        return cases.empty() ? 0.0 : cases.front().case_json.value("dx", 0.0);
+      };
+      check_steps_against_dx(spec, *device, dx_at, errors);
     } catch (const CaseError& e) {
       for (const FieldError& f : e.errors()) {
         if (auto field = study_field(f.field); !field.empty()) errors.push_back({field, f.message});

@@ -113,6 +113,10 @@ TEST(StudyValidation, ALengthStepFinerThanDxIsRefused) {
   study["variables"][0]["step"] = 0.5;
   study["variables"][1]["levels"] = {3.0, 3.5, 4.0};
   EXPECT_TRUE(errors_of(study).empty()) << errors_of(study).front().field << ": " << errors_of(study).front().message;
+  // The tank's dx is a fraction of its depth: every depth is its own lattice.
+  const auto tank = tank_study("fine depths", {{{"name", "depth"}, {"min", 0.2}, {"max", 0.3}, {"step", 0.001}}},
+                               {{"kind", "nlopt"}, {"algorithm", "LN_BOBYQA"}, {"max_evaluations", 5}});
+  EXPECT_TRUE(errors_of(tank).empty());
 }
 
 TEST(StudyValidation, StudyNeedingMoreCasesThanTheServerRunsIsRefused) {
