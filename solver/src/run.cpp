@@ -155,6 +155,20 @@ void write_json(const fs::path& path, const nlohmann::json& j) {
   fs::rename(tmp, path);
 }
 
+// The 6.2.1 tank at dx = 0.04 under the thesis' scheme carries 19 % (and
+// the roll decay far more), with artificial viscosity 0.02 0.3 %: a tenth
+// says the kinetic energy is no longer mostly the flow's.
+void warn_of_particle_noise(const nlohmann::json& energy, const RunOptions& o) {
+  const double share = energy.value("noise_share", 0.0);
+  if (!o.on_warning || share <= 0.1) return;
+  std::ostringstream os;
+  os.precision(2);
+  os << "particle noise is " << 100 * share
+     << " % of the fluid's kinetic energy (time mean): the flow is not resolved at this dx, or the scheme's "
+        "noise has grown (docs/solver.md, \"Particle noise\"); numerics.artificial_viscosity 0.02 damps it";
+  o.on_warning(os.str());
+}
+
 }  // namespace
 
 nlohmann::json run_case(const Case& c, const RunOptions& o) {
@@ -241,6 +255,7 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
   auto summary = summarise(s, elapsed(t0), sim.steps() - first_step, threads, complete ? "succeeded" : "stopped");
   summary["resumed"] = resumed;
   write_json(dir / "summary.json", summary);
+  warn_of_particle_noise(summary["figures"]["fluid_energy"], o);
   std::error_code ec;
   if (complete) fs::remove(dir / "checkpoint.bin", ec);
   return summary;
