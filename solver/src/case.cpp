@@ -54,6 +54,7 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.csph_min_neighbours = static_cast<int>(r.integer("csph_min_neighbours", 10, 0, 200));
   n.viscosity_K = r.number("viscosity_K", 8.0, 0.0, 100.0);
   n.density_limit = r.number("density_limit", 0.1, 0.001, 1.0);
+  n.lost_particle_limit = r.number("lost_particle_limit", 0.005, 0.0, 0.5);
   n.neighbour_skin = r.number("neighbour_skin", 0.15, 0.0, 1.0);
   n.delta_sph = r.number("delta_sph", 0.0, 0.0, 1.0);
   n.artificial_viscosity = r.number("artificial_viscosity", 0.0, 0.0, 1.0);

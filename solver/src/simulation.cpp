@@ -227,7 +227,8 @@ void Simulation::mark_lost_and_check() {
     throw SimulationError(step_, time_, "non-finite position, velocity or density (particle id " +
                                             std::to_string(nan_at) + ")");
   const std::size_t fluid_total = n_fluid_ + n_lost_;
-  if (n_lost_ > std::max<std::size_t>(10, fluid_total / 200))
+  const auto allowed = static_cast<std::size_t>(case_.numerics.lost_particle_limit * static_cast<double>(fluid_total));
+  if (n_lost_ > std::max<std::size_t>(10, allowed))
     throw SimulationError(step_, time_,
                           std::to_string(n_lost_) + " fluid particles left the domain (" +
                               std::to_string(lost_through_top()) + " of them through its top, as spray)");

@@ -62,6 +62,7 @@ struct Numerics {
   int csph_min_neighbours = 10;
   double viscosity_K = 8.0;         // K = 2(n + 2)
   double density_limit = 0.1;       // |rho/rho0 - 1| allowed before a run is unstable
+  double lost_particle_limit = 0.005;  // fraction of the fluid that may leave the domain (at least 10 particles)
   double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
   double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
   double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
