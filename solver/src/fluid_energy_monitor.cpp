@@ -9,7 +9,7 @@ namespace wecopt {
 
 namespace {
 
-enum Column { time_s, kinetic, noise, potential, centre_z };
+enum Column { time_s, kinetic, noise, potential, centre_z, noise_speed };
 
 class FluidEnergyMonitor final : public SeriesMonitor {
  public:
@@ -18,7 +18,8 @@ class FluidEnergyMonitor final : public SeriesMonitor {
                {"kinetic", "J/m", {}},
                {"noise_kinetic", "J/m", {}},
                {"potential", "J/m", {}},
-               {"centre_of_mass_z", "m", {}}};
+               {"centre_of_mass_z", "m", {}},
+               {"noise_rms_speed", "m/s", {}}};
   }
   std::string name() const override { return "fluid_energy"; }
 
@@ -44,9 +45,11 @@ class FluidEnergyMonitor final : public SeriesMonitor {
     series_[noise].values.push_back(0.5 * m * ke_noise);
     series_[potential].values.push_back(m * g * static_cast<double>(n) * (zc - reference_z_));
     series_[centre_z].values.push_back(zc);
+    series_[noise_speed].values.push_back(n ? std::sqrt(ke_noise / static_cast<double>(n)) : 0.0);
   }
 
   void restore_series(const std::vector<Series>& s) override {
+    if (s.size() != series_.size()) return;  // a checkpoint of another layout: start the record afresh
     series_ = s;
     if (!series_[centre_z].values.empty()) reference_z_ = series_[centre_z].values.front();
   }
@@ -58,6 +61,8 @@ class FluidEnergyMonitor final : public SeriesMonitor {
     const auto& kn = series_[noise].values;
     const auto& zc = series_[centre_z].values;
     const double mean_ke = time_mean(ke), mean_noise = time_mean(kn);
+    std::vector<double> speed2 = series_[noise_speed].values;
+    for (double& v : speed2) v *= v;
     return {{"kind", "fluid_energy"},
             {"peak_kinetic", *std::max_element(ke.begin(), ke.end())},
             {"peak_noise_kinetic", *std::max_element(kn.begin(), kn.end())},
@@ -66,6 +71,7 @@ class FluidEnergyMonitor final : public SeriesMonitor {
             {"time_mean_kinetic", mean_ke},
             {"time_mean_noise_kinetic", mean_noise},
             {"noise_share", mean_ke > 0 ? mean_noise / mean_ke : 0.0},
+            {"noise_rms_speed", std::sqrt(time_mean(speed2))},
             {"centre_of_mass_rise", zc.back() - zc.front()}};
   }
 

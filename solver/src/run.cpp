@@ -157,14 +157,17 @@ void write_json(const fs::path& path, const nlohmann::json& j) {
 
 // The 6.2.1 tank at dx = 0.04 under the thesis' scheme carries 19 % (and
 // the roll decay far more), with artificial viscosity 0.02 0.3 %: a tenth
-// says the kinetic energy is no longer mostly the flow's.
+// says the kinetic energy is no longer mostly the flow's. A share of next
+// to nothing (a still tank's first steps) is no news: the noise must also
+// move the particles by 1 cm/s rms (0.034 m/s in the thesis' 6 s still
+// tank at dx = 0.02, 0.0035 m/s with the option).
 void warn_of_particle_noise(const nlohmann::json& energy, const RunOptions& o) {
-  const double share = energy.value("noise_share", 0.0);
-  if (!o.on_warning || share <= 0.1) return;
+  const double share = energy.value("noise_share", 0.0), speed = energy.value("noise_rms_speed", 0.0);
+  if (!o.on_warning || share <= 0.1 || speed <= 0.01) return;
   std::ostringstream os;
   os.precision(2);
-  os << "particle noise is " << 100 * share
-     << " % of the fluid's kinetic energy (time mean): the flow is not resolved at this dx, or the scheme's "
+  os << "particle noise is " << 100 * share << " % of the fluid's kinetic energy (time mean, rms " << speed
+     << " m/s): the flow is not resolved at this dx, or the scheme's "
         "noise has grown (docs/solver.md, \"Particle noise\"); numerics.artificial_viscosity 0.02 damps it";
   o.on_warning(os.str());
 }

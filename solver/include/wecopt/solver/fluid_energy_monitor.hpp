@@ -2,7 +2,7 @@
 // The fluid's energy budget, recorded in every run: kinetic energy, the part
 // of it that is particle-scale noise, the potential energy gained since
 // t = 0 and the height of the fluid's centre of mass (all per metre of
-// width). A closed tank at rest must keep all four at their start; a run
+// width), and the rms speed of the noise. A closed tank at rest must keep all four at their start; a run
 // whose noise is a large share of its kinetic energy is not resolving its
 // flow (docs/solver.md, "Particle noise").
 //
