@@ -19,9 +19,7 @@ std::string number_text(double x) {
 }
 
 std::string range_text(const DeviceVariable& v) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "[%.6g, %.6g] %s", v.min, v.max, v.unit.c_str());
-  return buf;
+  return "[" + number_text(v.min) + ", " + number_text(v.max) + "] " + v.unit;
 }
 
 }  // namespace
@@ -81,11 +79,10 @@ void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& dev
   const std::vector<double> probe = probe_design(spec);
   const double dx = dx_at(probe);
   if (!(dx > 0)) return;
-  char spacing[200];
-  std::snprintf(spacing, sizeof spacing,
-                "the particle spacing dx = %.6g m of the finest resolution: designs closer than one spacing build the "
-                "same walls (refine the resolution or widen the step)",
-                dx);
+  const std::string spacing = "the particle spacing dx = " + number_text(dx) +
+                              " m of the finest resolution: designs closer than one spacing build the same walls "
+                              "(refine the resolution or widen the step)";
+  const double finer_than_dx = dx * (1 - 1e-9);
   for (std::size_t i = 0; i < spec.variables.size(); ++i) {
     const auto& v = spec.variables[i];
     const bool length = std::any_of(device.variables.begin(), device.variables.end(),
@@ -102,13 +99,13 @@ void check_steps_against_dx(const opt::StudySpec& spec, const DeviceBuilder& dev
     const std::string at = "/variables/" + std::to_string(i);
     if (v.discrete()) {
       for (std::size_t k = 1; k < v.levels.size(); ++k)
-        if (v.levels[k] - v.levels[k - 1] < dx * (1 - 1e-9)) {
+        if (v.levels[k] - v.levels[k - 1] < finer_than_dx) {
           errors.push_back({at + "/levels/" + std::to_string(k),
                             "is " + number_text(v.levels[k] - v.levels[k - 1]) + " m from the level before it, under " +
                                 spacing});
           break;
         }
-    } else if (v.step && *v.step < dx * (1 - 1e-9)) {
+    } else if (v.step && *v.step < finer_than_dx) {
       errors.push_back({at + "/step", "is " + number_text(*v.step) + " m, under " + spacing});
     }
   }

@@ -1,10 +1,10 @@
 #pragma once
 // The fluid's energy budget, recorded in every run: kinetic energy, the part
 // of it that is particle-scale noise, the potential energy gained since
-// t = 0 and the height of the fluid's centre of mass (all per metre of
-// width), and the rms speed of the noise. A closed tank at rest must keep all four at their start; a run
-// whose noise is a large share of its kinetic energy is not resolving its
-// flow (docs/solver.md, "Particle noise").
+// t = 0 (all per metre of width), the height of the fluid's centre of mass
+// and the rms speed of the noise. A closed tank at rest must keep them all
+// at their start; a run whose noise is a large share of its kinetic energy
+// is not resolving its flow (docs/solver.md, "Particle noise").
 //
 // The noise of particle i is its velocity variance of (2.12),
 // du_i = u_i - sum_j u_j W_ij / sum_j W_ij over the fluid (self included),

@@ -38,7 +38,6 @@
 #include <utility>
 
 #include "wecopt/waves/ring_buffer.hpp"
-
 #include "wecopt/waves/time_signal.hpp"
 
 namespace wecopt::waves {
