@@ -40,6 +40,7 @@ std::vector<Vec2> rectangle(Vec2 lo, Vec2 hi) { return {lo, {hi.x, lo.z}, hi, {l
 void read_numerics(FieldReader& r, Numerics& n) {
   n.h_over_dx = r.number("h_over_dx", 1.33, 1.0, 2.0);
   n.cfl = r.number("cfl", 0.4, 0.01, 1.0);
+  n.time_integration = r.string("time_integration", "predictor_corrector", {"predictor_corrector", "verlet"});
   n.force_cfl = r.number("force_cfl", 0.25, 0.01, 1.0);
   n.c0 = r.optional_number("c0", 1e-3, 1e5);
   n.c0_rule = r.string("c0_rule", "group_velocity", {"group_velocity", "flow_speed"});

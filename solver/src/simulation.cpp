@@ -11,20 +11,9 @@
 
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/geometry.hpp"
+#include "stopwatch.hpp"
 
 namespace wecopt {
-
-namespace {
-class Stopwatch {
- public:
-  explicit Stopwatch(double& sink) : sink_(sink), t0_(omp_get_wtime()) {}
-  ~Stopwatch() { sink_ += omp_get_wtime() - t0_; }
-
- private:
-  double& sink_;
-  double t0_;
-};
-}  // namespace
 
 Simulation::Simulation(const Case& c)
     : case_(c),
@@ -137,63 +126,6 @@ double Simulation::next_dt() const {
   return dt;
 }
 
-void Simulation::advance() {
-  dt_ = next_dt();
-  if (step_ == 0) dt_first_ = dt_;
-  if (dt_ < 1e-4 * dt_first_)
-    throw SimulationError(step_, time_, "time step collapsed to " + std::to_string(dt_) + " s (accelerations blew up)");
-  const std::size_t n = p_.size();
-  const real half = 0.5 * dt_;
-  {
-    Stopwatch s(times_.integrate);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {  // predictor
-      if (p_.kind[i] != ParticleKind::fluid) continue;
-      p_.x_n[i] = p_.x[i], p_.z_n[i] = p_.z[i], p_.u_n[i] = p_.u[i], p_.w_n[i] = p_.w[i], p_.rho_n[i] = p_.rho[i];
-      p_.x[i] += half * p_.u[i];
-      p_.z[i] += half * p_.w[i];
-      p_.u[i] += half * p_.ax[i];
-      p_.w[i] += half * p_.az[i];
-      p_.rho[i] += half * p_.drho[i];
-    }
-    place_walls(time_ + half);
-    for (auto& b : bodies_) b.predict(half);
-    place_bodies();
-  }
-  evaluate();
-  {
-    Stopwatch s(times_.integrate);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {  // corrector, then phi^{n+1} = 2 phi^{n+1/2} - phi^n
-      if (p_.kind[i] != ParticleKind::fluid) continue;
-      const real u_half = p_.u_n[i] + half * p_.ax[i], w_half = p_.w_n[i] + half * p_.az[i];
-      p_.x[i] = p_.x_n[i] + dt_ * u_half;
-      p_.z[i] = p_.z_n[i] + dt_ * w_half;
-      p_.u[i] = 2 * u_half - p_.u_n[i];
-      p_.w[i] = 2 * w_half - p_.w_n[i];
-      p_.rho[i] = p_.rho_n[i] + dt_ * p_.drho[i];
-    }
-    time_ += dt_;
-    ++step_;
-    place_walls(time_);
-    for (auto& b : bodies_) b.correct(dt_);
-    place_bodies();
-  }
-  damping_pass();
-  refresh_neighbours();
-  const int every = case_.numerics.density_filter_interval;
-  if (every > 0 && step_ % every == 0) {
-    Stopwatch s(times_.filter);
-    density_filter_pass();
-  }
-  { Stopwatch s(times_.surface); surface_pass(); }
-  { Stopwatch s(times_.checks); mark_lost_and_check(); }
-  for (const auto& wall : case_.walls)
-    if (wall.motion) wall.motion->observe(*this);
-  // Rates at the new state start the next step (and feed its time step).
-  evaluate();
-}
-
 void Simulation::mark_lost_and_check() {
   const std::size_t n = p_.size();
   const Vec2 lo = *case_.domain_min, hi = *case_.domain_max;
@@ -304,6 +236,7 @@ void Simulation::save_state(std::ostream& out) const {
   for (const auto& b : bodies_) b.save(out);
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->save(out);
+  if (verlet()) put_vec(out, p_.u_n), put_vec(out, p_.w_n);
 }
 
 void Simulation::load_state(std::istream& in) {
@@ -318,15 +251,29 @@ void Simulation::load_state(std::istream& in) {
   for (auto& b : bodies_) b.load(in);
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->load(in);
+  std::vector<real> u_half, w_half;
+  if (verlet()) get_vec(in, u_half), get_vec(in, w_half);
   if (!in) throw std::runtime_error("checkpoint is truncated");
   const std::size_t n = p_.x.size();
   p_.resize(n);
+  if (verlet()) {
+    if (u_half.size() != n || w_half.size() != n) throw std::runtime_error("checkpoint is truncated");
+    p_.u_n = std::move(u_half), p_.w_n = std::move(w_half);
+  }
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
   update_fluid_weights();
   place_walls(time_);
   place_bodies();
+  if (!verlet()) {
+    evaluate();
+    return;
+  }
+  // The uninterrupted run took these rates with the velocities at the half
+  // step (verlet_step); so does the restart, or it would not repeat it.
+  p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
   evaluate();
+  p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
 }
 
 }  // namespace wecopt

@@ -44,6 +44,9 @@ struct FluidProperties {
 struct Numerics {
   double h_over_dx = 1.33;
   double cfl = 0.4;                 // (2.14)
+  // "predictor_corrector" (the thesis) or "verlet" (Stormer-Verlet, kick-
+  // drift-kick: no growth of undamped particle-scale oscillations).
+  std::string time_integration = "predictor_corrector";
   double force_cfl = 0.25;
   std::optional<double> c0;         // overrides the c0 rule
   // "group_velocity": the thesis' 25 max c_g with waves; "flow_speed":

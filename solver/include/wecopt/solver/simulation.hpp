@@ -7,7 +7,8 @@
 //      pressure (Adami et al. 2012), CSPH correction, continuity and momentum
 //   3. predictor half step, walls moved, evaluate again, corrector; rigid
 //      bodies take the same half and full steps with the loads the fluid
-//      puts on them (rigid_body.hpp)
+//      puts on them (rigid_body.hpp). Or, as an option, Stormer-Verlet
+//      (time_integration.cpp)
 //   4. Shepard density filter every N steps
 //   5. VFS on free-surface particles, APD inside the fluid
 //   6. lost particles, stability checks
@@ -36,7 +37,7 @@ class Simulation final : public SimulationView {
  public:
   explicit Simulation(const Case& c);
 
-  // One predictor-corrector step. Throws SimulationError when unstable.
+  // One time step (numerics.time_integration). Throws SimulationError when unstable.
   void advance();
 
   const Case& case_spec() const override { return case_; }
@@ -97,6 +98,13 @@ class Simulation final : public SimulationView {
   void damping_pass();  // damping_zone.cpp
   void mark_lost_and_check();
   double next_dt() const;
+  // time_integration.cpp
+  bool verlet() const;  // numerics.time_integration == "verlet"
+  void predictor_corrector_step();
+  void verlet_step();
+  void move_solids_to(double t, double half);  // walls to t, bodies' half step
+  void finish_solids();                        // time and step on, walls and bodies to the new time
+  void after_update();                         // damping, filter, VFS/APD, checks
 
   Case case_;
   KernelQuintic kernel_;
