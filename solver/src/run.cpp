@@ -169,7 +169,8 @@ void warn_of_particle_noise(const nlohmann::json& energy, const RunOptions& o) {
   os.precision(2);
   os << "particle noise is " << 100 * share << " % of the fluid's kinetic energy (time mean, rms " << speed
      << " m/s): the flow is not resolved at this dx, or the scheme's "
-        "noise has grown (docs/solver.md, \"Particle noise\"); numerics.artificial_viscosity 0.02 damps it";
+        "noise has grown (docs/solver.md, \"Particle noise\"); numerics.time_integration \"verlet\" "
+        "removes the predictor-corrector's part of it, numerics.artificial_viscosity 0.02 damps all of it";
   o.on_warning(os.str());
 }
 
