@@ -5,13 +5,17 @@
 // 4,000 particles) under the predictor-corrector grows slowly to 0.1 J/m at
 // 2 s and then bursts: 5.7 J/m of kinetic energy at 3.0 s, 3.0 at 3.5 s.
 // Under Verlet the same slow growth is there (0.095 J/m at 2 s) and the
-// burst is not: 0.27 J/m at 3.0 s, 0.32 at 3.5 s. (Runs of 2026-12-17,
-// the only ones before this test; docs/solver.md, "Particle noise".) The
-// burst is the midpoint rule's amplification on the particle-scale
-// acoustic modes, which Verlet does not have; the slow growth is something
-// else, and at dx = 0.02 it is all there is (both reach about 1 J/m by 6 s).
-// Bands: Verlet's peak over 3.5 s below 1 J/m (3x what it reached, a fifth
-// of the burst); the predictor-corrector's above 2 J/m.
+// burst is not: 0.27 J/m at 3.0 s, 0.32 at 3.5 s. (Runs of 2026-12-17;
+// docs/solver.md, "Particle noise".) The burst is the midpoint rule's
+// amplification on the particle-scale acoustic modes, which Verlet does not
+// have; the slow growth is something else, and at dx = 0.02 it is all
+// there is (both reach about 1 J/m by 6 s).
+// The test runs half that tank (0.5 m x 0.4 m, 2,000 particles, 3.5 s;
+// 107 s on one core of a slow machine) under Verlet only: there the
+// predictor-corrector reached 0.97 J/m at 3.0 s and 1.11 J/m at 3.5 s,
+// Verlet 0.20 and 0.21 (the same day). Band: Verlet's peak below 0.5 J/m,
+// 2.4x what it reached and under half of what the predictor-corrector
+// reaches, so an integrator that gains like the midpoint rule fails it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,7 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 double peak_kinetic_energy(const std::string& scheme) {
-  auto j = still_tank_json(0.01, 1.0, 0.4, 3.5);
+  auto j = still_tank_json(0.01, 0.5, 0.4, 3.5);
   j["sample_interval"] = 0.05;
   j["numerics"] = {{"time_integration", scheme}};
   const fs::path dir = fs::temp_directory_path() / ("wecopt_test_integration_" + scheme + "_" + std::to_string(::getpid()));
@@ -78,11 +82,8 @@ double largest_difference(const State& a, const State& b) {
 }
 }  // namespace
 
-TEST(TimeIntegration, VerletHasNoBurstWhereThePredictorCorrectorBurstsInAStillTank) {
-  const double verlet = peak_kinetic_energy("verlet");
-  const double predictor_corrector = peak_kinetic_energy("predictor_corrector");
-  EXPECT_LT(verlet, 1.0);
-  EXPECT_GT(predictor_corrector, 2.0);
+TEST(TimeIntegration, VerletHasNoBurstInAStillTank) {
+  EXPECT_LT(peak_kinetic_energy("verlet"), 0.5);
 }
 
 // A restart repeats the uninterrupted run: under Verlet the last rates of a
