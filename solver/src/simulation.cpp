@@ -1,7 +1,5 @@
 #include "wecopt/solver/simulation.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <istream>
@@ -251,29 +249,21 @@ void Simulation::load_state(std::istream& in) {
   for (auto& b : bodies_) b.load(in);
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->load(in);
-  std::vector<real> u_half, w_half;
-  if (verlet()) get_vec(in, u_half), get_vec(in, w_half);
-  if (!in) throw std::runtime_error("checkpoint is truncated");
+  if (verlet()) get_vec(in, p_.u_n), get_vec(in, p_.w_n);  // the half-step velocities
   const std::size_t n = p_.x.size();
+  if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)))
+    throw std::runtime_error("checkpoint is truncated");
   p_.resize(n);
-  if (verlet()) {
-    if (u_half.size() != n || w_half.size() != n) throw std::runtime_error("checkpoint is truncated");
-    p_.u_n = std::move(u_half), p_.w_n = std::move(w_half);
-  }
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
   update_fluid_weights();
   place_walls(time_);
   place_bodies();
-  if (!verlet()) {
-    evaluate();
-    return;
-  }
-  // The uninterrupted run took these rates with the velocities at the half
-  // step (verlet_step); so does the restart, or it would not repeat it.
-  p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
+  // Under Verlet the uninterrupted run took these rates with the velocities
+  // at the half step (verlet_step); so does the restart, or it would not repeat it.
+  if (verlet()) p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
   evaluate();
-  p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
+  if (verlet()) p_.u.swap(p_.u_n), p_.w.swap(p_.w_n);
 }
 
 }  // namespace wecopt

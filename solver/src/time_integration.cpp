@@ -49,7 +49,7 @@ void Simulation::predictor_corrector_step() {
       p_.w[i] += half * p_.az[i];
       p_.rho[i] += half * p_.drho[i];
     }
-    move_solids_to(time_ + half, half);
+    move_solids_half_step(half);
   }
   evaluate();
   {
@@ -93,7 +93,7 @@ void Simulation::verlet_step() {
       p_.z[i] += half * p_.w[i];
       p_.rho[i] += half * p_.drho[i];
     }
-    move_solids_to(time_ + half, half);
+    move_solids_half_step(half);
   }
   evaluate();
   {
@@ -119,8 +119,8 @@ void Simulation::verlet_step() {
   }
 }
 
-void Simulation::move_solids_to(double t, double half) {
-  place_walls(t);
+void Simulation::move_solids_half_step(real half) {
+  place_walls(time_ + half);
   for (auto& b : bodies_) b.predict(half);
   place_bodies();
 }

@@ -102,7 +102,7 @@ class Simulation final : public SimulationView {
   bool verlet() const;  // numerics.time_integration == "verlet"
   void predictor_corrector_step();
   void verlet_step();
-  void move_solids_to(double t, double half);  // walls to t, bodies' half step
+  void move_solids_half_step(real half);       // walls to t + half, bodies' half step
   void finish_solids();                        // time and step on, walls and bodies to the new time
   void after_update();                         // damping, filter, VFS/APD, checks
 
