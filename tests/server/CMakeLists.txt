@@ -19,7 +19,7 @@ target_link_libraries(wecopt_server_tests PRIVATE wecopt_server GTest::gtest_mai
 target_compile_definitions(wecopt_server_tests PRIVATE
   WECOPT_TEST_SERVE_BINARY="$<TARGET_FILE:wecopt_test_serve>")
 add_dependencies(wecopt_server_tests wecopt_test_serve)
-gtest_discover_tests(wecopt_server_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(wecopt_server_tests DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT ${WECOPT_TEST_ENVIRONMENT} TIMEOUT 300)
 
 # The slurm executor against a one-node Slurm on this machine
 # (scripts/slurm-local.sh); its tests skip, saying why, when Slurm cannot start.
@@ -30,5 +30,5 @@ if(TARGET wecopt)
   target_compile_definitions(wecopt_slurm_tests PRIVATE
     WECOPT_CLI_BINARY="$<TARGET_FILE:wecopt>" WECOPT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(wecopt_slurm_tests wecopt)
-  gtest_discover_tests(wecopt_slurm_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+  gtest_discover_tests(wecopt_slurm_tests DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT ${WECOPT_TEST_ENVIRONMENT} TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

@@ -14,4 +14,4 @@ target_compile_definitions(wecopt_studies_tests PRIVATE
   WECOPT_TEST_SERVE_BINARY="$<TARGET_FILE:wecopt_test_serve>"
   WECOPT_CLI_BINARY="$<TARGET_FILE:wecopt>")
 add_dependencies(wecopt_studies_tests wecopt_test_serve wecopt)
-gtest_discover_tests(wecopt_studies_tests DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(wecopt_studies_tests DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT ${WECOPT_TEST_ENVIRONMENT} TIMEOUT 300)

@@ -1,5 +1,5 @@
 file(GLOB WECOPT_TANK_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(tank_tests ${WECOPT_TANK_TESTS})
 target_link_libraries(tank_tests PRIVATE wecopt_solver wecopt_waves GTest::gtest_main)
-gtest_discover_tests(tank_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(tank_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT ${WECOPT_TEST_ENVIRONMENT} TIMEOUT 600)
 target_compile_definitions(tank_tests PRIVATE WECOPT_CASES_DIR="${CMAKE_SOURCE_DIR}/studies/cases")
