@@ -133,6 +133,7 @@ nlohmann::json summarise(const RunState& s, double wall, long steps_this_run, in
           {"c0", s.sim.speed_of_sound()},
           {"c0_rule", s.c.numerics.c0_rule},
           {"time_integration", s.c.numerics.time_integration},
+          {"apd_near_surface", s.c.numerics.apd_near_surface},
           {"density_guard",
            {{"mode", s.c.numerics.density_guard},
             {"limit", s.c.numerics.density_guard_limit},

@@ -109,6 +109,7 @@ void Simulation::surface_pass() {
     }
   }
   if (case_.numerics.vfs_symmetric) symmetric_vfs(kernel_sum);
+  if (case_.numerics.apd_near_surface == "tangential") keep_tangential_shift_near_surface(sx, sz);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
@@ -126,6 +127,45 @@ void Simulation::surface_pass() {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (p_.kind[i] == ParticleKind::fluid) p_.u[i] += vfs_du_[i], p_.w[i] += vfs_dw_[i];
+  }
+}
+
+// An option beyond the thesis. Under (2.13) as printed, a particle a few
+// rows below the free surface sees a kernel cut off above it, so its shift
+// points out of the water: the surface rises while the densities stay as
+// they were (a still tank at dx = 0.02 swelled 2 % in 6 s, the
+// fluid_energy monitor's packing fell 3 %; with apd_beta 0 it did not).
+// Lind, Xu, Stansby & Rogers (2012, J. Comput. Phys. 231, sec. 3.3) keep
+// only the shift along the surface there: delta r <- delta r - (delta r . n) n,
+// n the unit normal from the gradient of the kernel's completeness,
+// grad C_i = sum_j V_j grad_i W_ij over every neighbour (walls complete the
+// kernel, so they do not count as a surface). "There" is within the support
+// of a free-surface particle.
+void Simulation::keep_tangential_shift_near_surface(std::vector<real>& sx, std::vector<real>& sz) {
+  const std::size_t n = p_.size();
+  const real support2 = kernel_.support() * kernel_.support();
+  const real *x = p_.x.data(), *z = p_.z.data(), *vol = p_.vol.data();
+  const std::uint8_t* surface = p_.free_surface.data();
+#pragma omp parallel for schedule(dynamic, 512)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid || surface[i] || (sx[i] == 0 && sz[i] == 0)) continue;
+    const real xi = x[i], zi = z[i];
+    const std::uint32_t* nb = search_.list(i);
+    const std::uint32_t m = search_.count(i);
+    bool near = false;
+    real gx = 0, gz = 0;
+    for (std::uint32_t a = 0; a < m; ++a) {
+      const std::uint32_t j = nb[a];
+      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+      if (r2 >= support2 || r2 == 0) continue;
+      near |= p_.kind[j] == ParticleKind::fluid && surface[j];
+      const real f = vol[j] * kernel_.derivative_over_r<real>(std::sqrt(r2));
+      gx += f * dx, gz += f * dz;
+    }
+    const real g2 = gx * gx + gz * gz;
+    if (!near || g2 == 0) continue;
+    const real along = (sx[i] * gx + sz[i] * gz) / g2;
+    sx[i] -= along * gx, sz[i] -= along * gz;
   }
 }
 

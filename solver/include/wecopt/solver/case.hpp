@@ -60,6 +60,10 @@ struct Numerics {
   int density_filter_interval = 30; // Shepard filter (2.11), every N steps
   double vfs_epsilon = 0.075;       // (2.12), dimensionless
   double apd_beta = 0.04;           // (2.13)
+  // "thesis": (2.13) as printed; "tangential": within the support of a
+  // free-surface particle only the shift along the surface is kept (Lind et
+  // al. 2012), so the surface is not pushed outward.
+  std::string apd_near_surface = "thesis";
   double free_surface_ratio = 0.65;
   double csph_min_det = 0.3;        // below: B_i = I
   int csph_min_neighbours = 10;

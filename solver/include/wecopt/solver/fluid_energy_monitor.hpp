@@ -1,8 +1,10 @@
 #pragma once
 // The fluid's energy budget, recorded in every run: kinetic energy, the part
 // of it that is particle-scale noise, the potential energy gained since
-// t = 0 (all per metre of width), the height of the fluid's centre of mass
-// and the rms speed of the noise. A closed tank at rest must keep them all
+// t = 0 (all per metre of width), the height of the fluid's centre of mass,
+// the rms speed of the noise, the mean density, and the packing: the density
+// the particles' spacing gives over the one they carry, interior particles
+// only (1 on an unstrained lattice). A closed tank at rest must keep them all
 // at their start; a run whose noise is a large share of its kinetic energy
 // is not resolving its flow (docs/solver.md, "Particle noise").
 //
