@@ -15,27 +15,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 #include "test_helpers.hpp"
-#include "wecopt/solver/run.hpp"
 
 using namespace wecopt;
-namespace fs = std::filesystem;
 
 namespace {
 nlohmann::json still_tank_volume(const std::string& apd_near_surface) {
   auto j = still_tank_json(0.02, 1.0, 0.4, 3.0);
   j["sample_interval"] = 0.05;
   j["numerics"] = {{"time_integration", "verlet"}, {"apd_near_surface", apd_near_surface}};
-  const fs::path dir = fs::temp_directory_path() / ("wecopt_test_apd_" + apd_near_surface + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  RunOptions o;
-  o.out_dir = dir.string();
-  const auto summary = run_case(parse_case(j), o);
-  EXPECT_EQ(summary["status"], "succeeded");
+  const auto summary = run_in_scratch_folder(j, "apd_" + apd_near_surface);
   EXPECT_EQ(summary["apd_near_surface"], apd_near_surface);
-  fs::remove_all(dir);
   return summary["figures"]["fluid_energy"];
 }
 }  // namespace

@@ -1,7 +1,14 @@
 #pragma once
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "wecopt/solver/case.hpp"
+#include "wecopt/solver/run.hpp"
 
 // A rectangular tank of still water, `length` x `depth`, walls 1.5x deeper.
 inline nlohmann::json still_tank_json(double dx, double length, double depth, double end_time) {
@@ -14,4 +21,18 @@ inline nlohmann::json still_tank_json(double dx, double length, double depth, do
           {"gauges",
            {{{"name", "bottom"}, {"kind", "point"}, {"x", length / 2}, {"z", 0.0}},
             {{"name", "surface"}, {"kind", "elevation"}, {"x", length / 2}}}}};
+}
+
+// Runs the case to its end in a scratch folder of its own (removed after)
+// and returns the summary; the run must succeed.
+inline nlohmann::json run_in_scratch_folder(const nlohmann::json& j, const std::string& tag) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wecopt_test_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  wecopt::RunOptions o;
+  o.out_dir = dir.string();
+  const auto summary = wecopt::run_case(wecopt::parse_case(j), o);
+  EXPECT_EQ(summary["status"], "succeeded");
+  fs::remove_all(dir);
+  return summary;
 }

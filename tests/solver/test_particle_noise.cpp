@@ -16,28 +16,17 @@
 // potential energy above the bed; the two must differ by 10x at the end.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-
 #include "test_helpers.hpp"
-#include "wecopt/solver/run.hpp"
 
 using namespace wecopt;
-namespace fs = std::filesystem;
 
 namespace {
 nlohmann::json still_tank_energy(double artificial_viscosity) {
   auto j = still_tank_json(0.02, 1.0, 0.4, 6.0);
   j["sample_interval"] = 0.05;
   j["numerics"] = {{"artificial_viscosity", artificial_viscosity}};
-  const fs::path dir = fs::temp_directory_path() /
-                       ("wecopt_test_noise_" + std::to_string(artificial_viscosity) + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  RunOptions o;
-  o.out_dir = dir.string();
-  const auto summary = run_case(parse_case(j), o);
-  EXPECT_EQ(summary["status"], "succeeded");
+  const auto summary = run_in_scratch_folder(j, "noise_" + std::to_string(artificial_viscosity));
   EXPECT_EQ(summary["particles"]["lost"], 0);
-  fs::remove_all(dir);
   return summary["figures"]["fluid_energy"];
 }
 }  // namespace

@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 #include <unordered_map>
 
@@ -29,20 +28,13 @@
 #include "wecopt/solver/simulation.hpp"
 
 using namespace wecopt;
-namespace fs = std::filesystem;
 
 namespace {
 double peak_kinetic_energy(const std::string& scheme) {
   auto j = still_tank_json(0.01, 0.5, 0.4, 3.5);
   j["sample_interval"] = 0.05;
   j["numerics"] = {{"time_integration", scheme}};
-  const fs::path dir = fs::temp_directory_path() / ("wecopt_test_integration_" + scheme + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  RunOptions o;
-  o.out_dir = dir.string();
-  const auto summary = run_case(parse_case(j), o);
-  EXPECT_EQ(summary["status"], "succeeded");
-  fs::remove_all(dir);
+  const auto summary = run_in_scratch_folder(j, "integration_" + scheme);
   const auto& e = summary["figures"]["fluid_energy"];
   std::printf("%s: peak kinetic energy %.4g J/m, final %.4g J/m (noise %.4g), centre of mass rise %.3g m\n",
               scheme.c_str(), e["peak_kinetic"].get<double>(), e["final_kinetic"].get<double>(),
