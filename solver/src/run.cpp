@@ -10,6 +10,7 @@
 
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/fluid_energy_monitor.hpp"
+#include "wecopt/solver/wall_penetration_monitor.hpp"
 #include "wecopt/solver/gauges.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/simulation.hpp"
@@ -134,6 +135,7 @@ nlohmann::json summarise(const RunState& s, double wall, long steps_this_run, in
           {"c0_rule", s.c.numerics.c0_rule},
           {"time_integration", s.c.numerics.time_integration},
           {"apd_near_surface", s.c.numerics.apd_near_surface},
+          {"continuity_gradient", s.c.numerics.continuity_gradient},
           {"density_guard",
            {{"mode", s.c.numerics.density_guard},
             {"limit", s.c.numerics.density_guard_limit},
@@ -175,6 +177,16 @@ void warn_of_particle_noise(const nlohmann::json& energy, const RunOptions& o) {
   o.on_warning(os.str());
 }
 
+void warn_of_wall_penetration(const nlohmann::json& walls, const RunOptions& o) {
+  const double peak = walls.value("peak_fluid_in_solids", 0.0);
+  if (!o.on_warning || peak <= 0) return;
+  std::ostringstream os;
+  os << "up to " << peak << " fluid particles were inside fixed walls (first at t = " << walls["first_at"].get<double>()
+     << " s): water is passing through the walls; numerics.continuity_gradient \"plain\" keeps it out "
+        "(docs/solver.md, \"Water through the walls\")";
+  o.on_warning(os.str());
+}
+
 }  // namespace
 
 nlohmann::json run_case(const Case& c, const RunOptions& o) {
@@ -188,6 +200,7 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
   for (const auto& g : c.gauges) monitors.push_back(make_gauge(g));
   for (const auto& make : c.monitors) monitors.push_back(make(c));
   monitors.push_back(make_fluid_energy_monitor());
+  monitors.push_back(make_wall_penetration_monitor());
 
   // The checkpoint decides how many snapshots stay valid: read it first.
   Schedule schedule;
@@ -262,6 +275,7 @@ nlohmann::json run_case(const Case& c, const RunOptions& o) {
   summary["resumed"] = resumed;
   write_json(dir / "summary.json", summary);
   warn_of_particle_noise(summary["figures"]["fluid_energy"], o);
+  warn_of_wall_penetration(summary["figures"]["wall_penetration"], o);
   std::error_code ec;
   if (complete) fs::remove(dir / "checkpoint.bin", ec);
   return summary;

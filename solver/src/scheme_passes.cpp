@@ -91,12 +91,21 @@ void Simulation::volume_pass() {
 // near-singular (free surface, few neighbours) B_i = I.
 void Simulation::correction_and_rates_pass() {
   const bool diffusion = case_.numerics.delta_sph > 0;
+  const bool plain_at_solids = case_.numerics.continuity_gradient == "plain_at_solids";
   if (single_precision_pairs()) {
     fill_single_precision_copies();
-    diffusion ? correction_and_rates_sweep<true, float>() : correction_and_rates_sweep<false, float>();
+    correction_and_rates_sweep<float>(diffusion, plain_at_solids);
   } else {
-    diffusion ? correction_and_rates_sweep<true, real>() : correction_and_rates_sweep<false, real>();
+    correction_and_rates_sweep<real>(diffusion, plain_at_solids);
   }
+}
+
+template <class P>
+void Simulation::correction_and_rates_sweep(bool diffusion, bool plain_at_solids) {
+  if (diffusion)
+    plain_at_solids ? correction_and_rates_sweep<true, P, true>() : correction_and_rates_sweep<true, P, false>();
+  else
+    plain_at_solids ? correction_and_rates_sweep<false, P, true>() : correction_and_rates_sweep<false, P, false>();
 }
 
 bool Simulation::single_precision_pairs() const { return case_.numerics.pair_precision == "float"; }
@@ -115,7 +124,7 @@ void Simulation::fill_single_precision_copies() {
   }
 }
 
-template <bool WithDiffusion, class P>
+template <bool WithDiffusion, class P, bool PlainAtSolids>
 void Simulation::correction_and_rates_sweep() {
   const std::size_t n = p_.size();
   const real min_det = case_.numerics.csph_min_det;
@@ -139,6 +148,7 @@ void Simulation::correction_and_rates_sweep() {
     rho = p_.rho.data(), pr2 = pressure_term_.data(), fluid = fluid_weight_.data();
   }
   const P eta2_p = static_cast<P>(eta2), hydro_p = static_cast<P>(hydro);
+  const bool plain_continuity = case_.numerics.continuity_gradient == "plain";
   const ParticleKind* kind = p_.kind.data();
   real accel_max2 = 0;
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : accel_max2)
@@ -155,8 +165,8 @@ void Simulation::correction_and_rates_sweep() {
     const P pressure_factor = -rhoi, viscous_factor = static_cast<P>(visc / p_.rho[i]);
     P axx = 0, axz = 0, azz = 0;
     P dux = 0, duz = 0, dwx = 0, dwz = 0;
-    P mx = 0, mz = 0, diffusion = 0;
-#pragma omp simd reduction(+ : axx, axz, azz, dux, duz, dwx, dwz, mx, mz, diffusion)
+    P mx = 0, mz = 0, diffusion = 0, solid_div = 0;
+#pragma omp simd reduction(+ : axx, axz, azz, dux, duz, dwx, dwz, mx, mz, diffusion, solid_div)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
       const P dx = static_cast<P>(xi - x[j]), dz = static_cast<P>(zi - z[j]), r2 = dx * dx + dz * dz;
@@ -165,7 +175,13 @@ void Simulation::correction_and_rates_sweep() {
       const P fx = vf * dx, fz = vf * dz;
       axx += fx * dx, axz += fx * dz, azz += fz * dz;
       const P uij = ui - u[j], wij = wi - w[j];
-      dux += uij * fx, duz += uij * fz, dwx += wij * fx, dwz += wij * fz;
+      if constexpr (PlainAtSolids) {
+        const P fj = fluid[j];
+        dux += fj * uij * fx, duz += fj * uij * fz, dwx += fj * wij * fx, dwz += fj * wij * fz;
+        solid_div += (1 - fj) * (uij * fx + wij * fz);
+      } else {
+        dux += uij * fx, duz += uij * fz, dwx += wij * fx, dwz += wij * fz;
+      }
       const P weight = pressure_factor * (pi_rho2 + pr2[j]) + viscous_factor * (uij * dx + wij * dz) / (r2 + eta2_p);
       mx += weight * fx, mz += weight * fz;
       if constexpr (WithDiffusion) {
@@ -182,7 +198,9 @@ void Simulation::correction_and_rates_sweep() {
     }
     p_.b11[i] = b11, p_.b12[i] = b12, p_.b21[i] = b21, p_.b22[i] = b22;
     // B . grad W = [b11 b12; b21 b22] (dx, dz) f, contracted with each sum.
-    const real div = b11 * dux + b12 * duz + b21 * dwx + b22 * dwz;
+    real div = b11 * dux + b12 * duz + b21 * dwx + b22 * dwz;
+    if (plain_continuity) div = real(dux) + real(dwz);
+    if constexpr (PlainAtSolids) div += solid_div;
     p_.drho[i] = p_.rho[i] * div + delta * diffusion;                                                   // (2.9)
     const real ax = b11 * mx + b12 * mz + g.x;  // (2.10)
     const real az = b21 * mx + b22 * mz + g.z;

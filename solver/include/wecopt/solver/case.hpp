@@ -64,6 +64,12 @@ struct Numerics {
   // free-surface particle only the shift along the surface is kept (Lind et
   // al. 2012), so the surface is not pushed outward.
   std::string apd_near_surface = "thesis";
+  // The kernel gradient of continuity (2.9): "corrected" (B_i grad W, as
+  // printed), "plain_at_solids" (grad W for wall and body neighbours,
+  // B_i grad W for fluid ones) or "plain" (grad W for all: the time
+  // derivative of the kernel sum). The corrected form does not see a
+  // particle pressed in among a wall's particles: the wall does not push back.
+  std::string continuity_gradient = "corrected";
   double free_surface_ratio = 0.65;
   double csph_min_det = 0.3;        // below: B_i = I
   int csph_min_neighbours = 10;

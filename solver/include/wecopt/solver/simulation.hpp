@@ -84,8 +84,12 @@ class Simulation final : public SimulationView {
   void equation_of_state_pass();
   void volume_pass();
   void correction_and_rates_pass();
-  template <bool WithDiffusion, class P>
-  void correction_and_rates_sweep();  // P: the precision of the pair arithmetic
+  // P: the precision of the pair arithmetic; PlainAtSolids: continuity
+  // takes the plain gradient for wall and body neighbours.
+  template <bool WithDiffusion, class P, bool PlainAtSolids>
+  void correction_and_rates_sweep();
+  template <class P>
+  void correction_and_rates_sweep(bool diffusion, bool plain_at_solids);
   bool single_precision_pairs() const;  // numerics.pair_precision == "float"
   void fill_single_precision_copies();
   void body_force_pass();  // body_coupling.cpp
