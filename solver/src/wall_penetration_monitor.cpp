@@ -21,7 +21,7 @@ class WallPenetrationMonitor final : public SeriesMonitor {
     const auto& c = sim.case_spec();
     if (series_[time_s].values.empty() && boxes_.empty()) find_fixed_walls(c);
     const auto& p = sim.particles();
-    const real threshold = 0.5 * c.dx;
+    const real threshold = c.dx;
     std::size_t count = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
       if (p.kind[i] != ParticleKind::fluid) continue;
