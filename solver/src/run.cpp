@@ -10,10 +10,10 @@
 
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/fluid_energy_monitor.hpp"
-#include "wecopt/solver/wall_penetration_monitor.hpp"
 #include "wecopt/solver/gauges.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/solver/simulation.hpp"
+#include "wecopt/solver/wall_penetration_monitor.hpp"
 
 #ifndef WECOPT_SOLVER_VERSION
 #define WECOPT_SOLVER_VERSION "dev"
@@ -182,8 +182,8 @@ void warn_of_wall_penetration(const nlohmann::json& walls, const RunOptions& o) 
   if (!o.on_warning || peak <= 0) return;
   std::ostringstream os;
   os << "up to " << peak << " fluid particles were inside fixed walls (first at t = " << walls["first_at"].get<double>()
-     << " s): water is passing through the walls; numerics.continuity_gradient \"plain\" keeps it out "
-        "(docs/solver.md, \"Water through the walls\")";
+     << " s): water is passing through the walls; numerics.continuity_gradient \"plain_at_solids\" keeps it "
+        "out and the waves as they are (docs/solver.md, \"Water through the walls\")";
   o.on_warning(os.str());
 }
 

@@ -1,7 +1,6 @@
 #include "wecopt/solver/wall_penetration_monitor.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "wecopt/solver/geometry.hpp"
 #include "wecopt/solver/simulation_view.hpp"
@@ -17,9 +16,11 @@ class WallPenetrationMonitor final : public SeriesMonitor {
   WallPenetrationMonitor() { series_ = {{"time", "s", {}}, {"fluid_in_solids", "1", {}}}; }
   std::string name() const override { return "wall_penetration"; }
 
+  // Also after a restart, where the series come from the checkpoint.
+  void start(const SimulationView& sim) override { find_fixed_walls(sim.case_spec()); }
+
   void sample(const SimulationView& sim) override {
     const auto& c = sim.case_spec();
-    if (series_[time_s].values.empty() && boxes_.empty()) find_fixed_walls(c);
     const auto& p = sim.particles();
     const real threshold = c.dx;
     std::size_t count = 0;
@@ -63,6 +64,7 @@ class WallPenetrationMonitor final : public SeriesMonitor {
     Vec2 lo, hi;
   };
   void find_fixed_walls(const Case& c) {
+    boxes_.clear();
     for (std::size_t w = 0; w < c.walls.size(); ++w) {
       const auto& wall = c.walls[w];
       if (wall.motion || wall.points.empty()) continue;
