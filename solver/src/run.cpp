@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "wecopt/solver/error.hpp"
@@ -67,6 +68,15 @@ void write_checkpoint(const RunState& s) {
   fs::rename(tmp, path);  // atomic: a crash leaves the previous checkpoint whole
 }
 
+// JSON has no NaN: nlohmann writes NaN (and +-inf) as null. A dry gauge's
+// samples and reference are NaN, and no monitor saves a null of its own, so
+// every null under "monitors" is read back as NaN.
+void nulls_to_nan(nlohmann::json& j) {
+  if (j.is_null()) j = std::numeric_limits<double>::quiet_NaN();
+  else if (j.is_structured())
+    for (auto& x : j) nulls_to_nan(x);
+}
+
 bool read_checkpoint(const Case& c, Simulation& sim, std::vector<std::shared_ptr<Monitor>>& monitors,
                      Schedule& schedule, const fs::path& dir) {
   const fs::path path = dir / "checkpoint.bin";
@@ -76,12 +86,13 @@ bool read_checkpoint(const Case& c, Simulation& sim, std::vector<std::shared_ptr
   in.read(reinterpret_cast<char*>(&size), sizeof size);
   std::string text(size, '\0');
   in.read(text.data(), static_cast<std::streamsize>(size));
-  const auto meta = nlohmann::json::parse(text);
+  auto meta = nlohmann::json::parse(text);
   if (meta.at("case_hash") != canonical_hash(c.canonical)) return false;  // another case's leftovers
   sim.load_state(in);
   schedule.next_sample = meta.at("next_sample");
   schedule.next_output = meta.at("next_output");
   schedule.snapshots = meta.at("snapshots");
+  nulls_to_nan(meta["monitors"]);
   for (auto& m : monitors) {
     if (!meta["monitors"].contains(m->name())) continue;
     const auto& saved = meta["monitors"][m->name()];

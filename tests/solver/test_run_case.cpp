@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -73,5 +74,46 @@ TEST(RunCase, CancelLeavesCheckpointAndResumeFinishes) {
   EXPECT_DOUBLE_EQ(after.front(), 0.0);
   EXPECT_GE(after.back(), 0.2 - 0.011);
   for (std::size_t k = 1; k < after.size(); ++k) ASSERT_GT(after[k], after[k - 1]);
+  fs::remove_all(dir);
+}
+
+// A gauge in the air records NaN (JSON's null in the checkpoint); a resumed
+// run reads it back as NaN instead of failing on "type must be number".
+TEST(RunCase, ResumesWithDryGauges) {
+  // A 0.1 m dam break in a 0.4 m tank: its front, at about 2 sqrt(g d) =
+  // 2.8 m/s, is still 0.1 m short of the dry gauge's support at 0.06 s.
+  auto j = still_tank_json(0.02, 0.4, 0.2, 0.06);
+  j["fluid_regions"] = {{{"rectangle", {{"min", {0, 0}}, {"max", {0.1, 0.2}}}}}};
+  j["gauges"].push_back({{"name", "dry_column"}, {"kind", "elevation"}, {"x", 0.38}});
+  j["gauges"].push_back({{"name", "in_air"}, {"kind", "point"}, {"x", 0.1}, {"z", 0.28}});
+  const Case c = parse_case(j);
+  const auto dir = fresh_dir("resume_dry");
+  std::atomic<bool> cancel{false};
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.cancel = &cancel;
+  o.progress_interval = 0;
+  o.on_progress = [&](const Progress& p) {
+    if (p.time > 0.03) cancel = true;
+  };
+  EXPECT_THROW(run_case(c, o), Cancelled);
+  ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
+
+  cancel = false;
+  o.on_progress = nullptr;
+  const auto summary = run_case(c, o);
+  EXPECT_EQ(summary["status"], "succeeded");
+  EXPECT_TRUE(summary["resumed"].get<bool>());
+  const auto series = read_all_series((dir / "results.h5").string());
+  const auto& t = series.at("in_air").at("time");
+  const auto& u = series.at("in_air").at("u");
+  const auto& surface = series.at("dry_column").at("surface_z");
+  ASSERT_EQ(u.size(), t.size());
+  ASSERT_EQ(surface.size(), t.size());
+  EXPECT_GE(t.back(), 0.06 - 0.011);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    EXPECT_TRUE(std::isnan(u[k])) << "in_air u at t = " << t[k];
+    EXPECT_TRUE(std::isnan(surface[k])) << "dry_column at t = " << t[k];
+  }
   fs::remove_all(dir);
 }
