@@ -1,12 +1,16 @@
-// Rigid bodies coupled to the fluid: Archimedes, the hinge, momentum
-// exchange, and the PTO power of a small point absorber. Coarse and short.
+// Rigid bodies coupled to the fluid: Archimedes, the hinge, the hydrostatic
+// roll moment, momentum exchange, and the PTO power of a small point
+// absorber. Coarse and short.
 #include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "wecopt/solver/error.hpp"
 #include "wecopt/solver/results_file.hpp"
@@ -80,12 +84,76 @@ TEST(BodiesInFluid, HingedBodyKeepsItsHingeAndRollsBack) {
     if (p.kind[i] == ParticleKind::body) arm[p.id[i]] = norm(Vec2{p.x[i], p.z[i]} - hinge);
   while (sim.time() < 0.3) sim.advance();
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == ParticleKind::body) ASSERT_NEAR(norm(Vec2{p.x[i], p.z[i]} - hinge), arm.at(p.id[i]), 1e-12);
+    if (p.kind[i] == ParticleKind::body) {
+      ASSERT_NEAR(norm(Vec2{p.x[i], p.z[i]} - hinge), arm.at(p.id[i]), 1e-12);
+    }
   EXPECT_EQ(b.reference_point().x, hinge.x);
   EXPECT_EQ(b.reference_point().z, hinge.z);
   // Buoyancy rights the box: after 0.3 s (about a third of its period) it
   // has turned back from 10 degrees.
   EXPECT_LT(b.angle(), 10 * std::numbers::pi / 180 - 0.02);
+}
+
+// Moment of buoyancy about a hinge at the still-water line for a box tilted
+// by theta: rho g A x_c of the box's part below z = hinge.z (exact polygon
+// clip; the hinge is at the box's centre, so gravity on the box adds none).
+double hydrostatic_roll_moment(double B, double H, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  std::vector<Vec2> box;
+  for (auto [x, z] : {std::pair{-B / 2, -H / 2}, {B / 2, -H / 2}, {B / 2, H / 2}, {-B / 2, H / 2}})
+    box.push_back({c * x - s * z, s * x + c * z});
+  std::vector<Vec2> wet;
+  for (std::size_t k = 0; k < box.size(); ++k) {
+    const Vec2 a = box[k], b = box[(k + 1) % box.size()];
+    if (a.z <= 0) wet.push_back(a);
+    if ((a.z <= 0) != (b.z <= 0)) wet.push_back(a + (b - a) * (a.z / (a.z - b.z)));
+  }
+  double area = 0, first_moment = 0;
+  for (std::size_t k = 0; k < wet.size(); ++k) {
+    const Vec2 a = wet[k], b = wet[(k + 1) % wet.size()];
+    const double cr = a.x * b.z - b.x * a.z;
+    area += cr / 2, first_moment += (a.x + b.x) * cr / 6;
+  }
+  return 1000 * 9.81 * first_moment;  // = rho g A x_c, counter-clockwise positive
+}
+
+TEST(BodiesInFluid, HeldBoxFeelsTheHydrostaticRollMoment) {
+  // The roll-decay box (0.3 m x 0.1 m, hinge at its centre on the still
+  // water line) held at 5 degrees by a huge inertia: the fluid's moment
+  // must be buoyancy's, -1.61 N m (K = 18.5 N m/rad), before the thesis
+  // scheme's particle noise grows (from about 1 s). Band 20 %: the box's
+  // surface is known to dx/2 on the lattice, 3 % of its beam, and the
+  // moment goes as the beam cubed (10 %); twice that for the initial
+  // adjustment waves. dx = 0.02, 1.0 s, sponges at both ends.
+  const double dx = 0.02, B = 0.3, H = 0.1, theta = 5 * std::numbers::pi / 180;
+  json c = {{"name", "held_box"},
+            {"dx", dx},
+            {"end_time", 1.0},
+            {"write_snapshots", false},
+            {"tank", {{"length", 1.5}, {"height", 0.8}}},
+            {"fluid_regions", {{{"rectangle", box_json(0, 0, 1.5, 0.5)}}}},
+            {"damping_zones", {{{"x0", 0.35}, {"x1", 0.0}, {"beta", 10}}, {{"x0", 1.15}, {"x1", 1.5}, {"beta", 10}}}},
+            {"bodies",
+             {{{"name", "box"},
+               {"rectangle", box_json(0.75 - B / 2, 0.5 - H / 2, B, H)},
+               {"mass", 13.5},
+               {"inertia", 1e5},
+               {"dof", "roll"},
+               {"hinge", {0.75, 0.5}},
+               {"initial_angle_deg", 5.0}}}}};
+  Simulation sim(parse_case(c));
+  double sum = 0;
+  int samples = 0;
+  while (sim.time() < 1.0) {
+    sim.advance();
+    if (sim.time() > 0.3) sum += sim.bodies()[0].fluid_moment(), ++samples;
+  }
+  const double measured = sum / samples, exact = hydrostatic_roll_moment(B, H, theta);
+  std::printf("held box at 5 deg: moment %.3f N m (exact %.3f), K = %.2f N m/rad (exact %.2f)\n", measured, exact,
+              -measured / theta, -exact / theta);
+  EXPECT_NEAR(sim.bodies()[0].angle(), theta, 1e-3);
+  EXPECT_LT(exact, 0);
+  EXPECT_NEAR(measured, exact, 0.2 * std::abs(exact)) << "K = " << -measured / theta << " N m/rad, exact " << -exact / theta;
 }
 
 TEST(BodiesInFluid, SeveralBodiesInOneCase) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "test_helpers.hpp"
 #include "wecopt/solver/error.hpp"
@@ -19,6 +20,29 @@ fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("wecopt_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
+}
+
+// Runs c in dir, cancels it once past stop_at (leaving a checkpoint), calls
+// between(), then runs it again to its end and returns that summary.
+nlohmann::json run_stopped_then_resumed(const Case& c, const fs::path& dir, double stop_at,
+                                        const std::function<void()>& between) {
+  std::atomic<bool> cancel{false};
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.cancel = &cancel;
+  o.progress_interval = 0;
+  o.on_progress = [&](const Progress& p) {
+    if (p.time > stop_at) cancel = true;
+  };
+  EXPECT_THROW(run_case(c, o), Cancelled);
+  EXPECT_TRUE(fs::exists(dir / "checkpoint.bin"));
+  between();
+  cancel = false;
+  o.on_progress = nullptr;
+  const auto summary = run_case(c, o);
+  EXPECT_EQ(summary["status"], "succeeded");
+  EXPECT_TRUE(summary["resumed"].get<bool>());
+  return summary;
 }
 }  // namespace
 
@@ -50,25 +74,11 @@ TEST(RunCase, CancelLeavesCheckpointAndResumeFinishes) {
   auto j = still_tank_json(0.02, 0.4, 0.2, 0.2);
   const Case c = parse_case(j);
   const auto dir = fresh_dir("resume");
-  std::atomic<bool> cancel{false};
-  RunOptions o;
-  o.out_dir = dir.string();
-  o.cancel = &cancel;
-  o.progress_interval = 0;
-  o.on_progress = [&](const Progress& p) {
-    if (p.time > 0.08) cancel = true;
-  };
-  EXPECT_THROW(run_case(c, o), Cancelled);
-  ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
-  const auto before = read_all_series((dir / "results.h5").string()).at("bottom").at("time");
-  ASSERT_FALSE(before.empty());
-  EXPECT_LT(before.back(), 0.2);
-
-  cancel = false;
-  o.on_progress = nullptr;
-  const auto summary = run_case(c, o);
-  EXPECT_EQ(summary["status"], "succeeded");
-  EXPECT_TRUE(summary["resumed"].get<bool>());
+  run_stopped_then_resumed(c, dir, 0.08, [&] {
+    const auto before = read_all_series((dir / "results.h5").string()).at("bottom").at("time");
+    ASSERT_FALSE(before.empty());
+    EXPECT_LT(before.back(), 0.2);
+  });
   const auto after = read_all_series((dir / "results.h5").string()).at("bottom").at("time");
   // One continuous record: strictly increasing, from 0 to the end.
   EXPECT_DOUBLE_EQ(after.front(), 0.0);
@@ -88,22 +98,7 @@ TEST(RunCase, ResumesWithDryGauges) {
   j["gauges"].push_back({{"name", "in_air"}, {"kind", "point"}, {"x", 0.1}, {"z", 0.28}});
   const Case c = parse_case(j);
   const auto dir = fresh_dir("resume_dry");
-  std::atomic<bool> cancel{false};
-  RunOptions o;
-  o.out_dir = dir.string();
-  o.cancel = &cancel;
-  o.progress_interval = 0;
-  o.on_progress = [&](const Progress& p) {
-    if (p.time > 0.03) cancel = true;
-  };
-  EXPECT_THROW(run_case(c, o), Cancelled);
-  ASSERT_TRUE(fs::exists(dir / "checkpoint.bin"));
-
-  cancel = false;
-  o.on_progress = nullptr;
-  const auto summary = run_case(c, o);
-  EXPECT_EQ(summary["status"], "succeeded");
-  EXPECT_TRUE(summary["resumed"].get<bool>());
+  run_stopped_then_resumed(c, dir, 0.03, [] {});
   const auto series = read_all_series((dir / "results.h5").string());
   const auto& t = series.at("in_air").at("time");
   const auto& u = series.at("in_air").at("u");
