@@ -193,8 +193,10 @@ void warn_of_wall_penetration(const nlohmann::json& walls, const RunOptions& o) 
   if (!o.on_warning || peak <= 0) return;
   std::ostringstream os;
   os << "up to " << peak << " fluid particles were inside fixed walls (first at t = " << walls["first_at"].get<double>()
-     << " s): water is passing through the walls; numerics.continuity_gradient \"plain_at_solids\" keeps it "
-        "out and the waves as they are (docs/solver.md, \"Water through the walls\")";
+     << " s): water is passing through the walls. Where a flow runs along a wall into a slope, "
+        "numerics.continuity_gradient \"plain_at_solids\" keeps it out and the waves as they are; in deep "
+        "water at a low c0 the particle noise carries it through, and numerics.delta_sph 0.1 (or a larger c0) "
+        "holds it (docs/solver.md, \"Water through the walls\" and \"The second leak\")";
   o.on_warning(os.str());
 }
 
