@@ -108,11 +108,11 @@ double hydrostatic_roll_moment(double B, double H, double theta) {
     if (a.z <= 0) wet.push_back(a);
     if ((a.z <= 0) != (b.z <= 0)) wet.push_back(a + (b - a) * (a.z / (a.z - b.z)));
   }
-  double area = 0, first_moment = 0;
+  double first_moment = 0;
   for (std::size_t k = 0; k < wet.size(); ++k) {
     const Vec2 a = wet[k], b = wet[(k + 1) % wet.size()];
     const double cr = a.x * b.z - b.x * a.z;
-    area += cr / 2, first_moment += (a.x + b.x) * cr / 6;
+    first_moment += (a.x + b.x) * cr / 6;
   }
   return 1000 * 9.81 * first_moment;  // = rho g A x_c, counter-clockwise positive
 }

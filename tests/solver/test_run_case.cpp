@@ -23,8 +23,8 @@ fs::path fresh_dir(const std::string& name) {
 }
 
 // Runs c in dir, cancels it once past stop_at (leaving a checkpoint), calls
-// between(), then runs it again to its end and returns that summary.
-nlohmann::json run_stopped_then_resumed(const Case& c, const fs::path& dir, double stop_at,
+// between(), then runs it again to its end.
+void run_stopped_then_resumed(const Case& c, const fs::path& dir, double stop_at,
                                         const std::function<void()>& between) {
   std::atomic<bool> cancel{false};
   RunOptions o;
@@ -42,7 +42,6 @@ nlohmann::json run_stopped_then_resumed(const Case& c, const fs::path& dir, doub
   const auto summary = run_case(c, o);
   EXPECT_EQ(summary["status"], "succeeded");
   EXPECT_TRUE(summary["resumed"].get<bool>());
-  return summary;
 }
 }  // namespace
 

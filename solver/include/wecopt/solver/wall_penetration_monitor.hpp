@@ -4,9 +4,10 @@
 // fixed wall's solid side (past the first row of wall particles; where the
 // lattice cuts a slope in steps, a particle sitting in a step is less than
 // a spacing deep), and when the first one got there. Four layers of wall
-// particles are meant to keep every fluid particle out (docs/physics-notes.md, "Walls"); a run that
-// reports any has water passing through a wall that is not there in the
-// physics. Moving walls (paddles) and bodies are not checked.
+// particles are meant to keep every fluid particle out
+// (docs/physics-notes.md, "Walls"); a run that reports any has water
+// passing through a wall that is not there in the physics. Moving walls
+// (paddles) and bodies are not checked.
 #include <memory>
 
 #include "wecopt/solver/monitor.hpp"
