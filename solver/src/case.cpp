@@ -53,6 +53,7 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.apd_near_surface = r.string("apd_near_surface", "thesis", {"thesis", "tangential"});
   n.continuity_gradient =
       r.string("continuity_gradient", "corrected", {"corrected", "plain_at_solids", "plain"});
+  n.wall_guard = r.string("wall_guard", "off", {"off", "reflect"});
   n.free_surface_ratio = r.number("free_surface_ratio", 0.65, 0.1, 0.95);
   n.csph_min_det = r.number("csph_min_det", 0.3, 0.0, 1.0);
   n.csph_min_neighbours = static_cast<int>(r.integer("csph_min_neighbours", 10, 0, 200));

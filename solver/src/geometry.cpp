@@ -11,6 +11,7 @@ namespace {
 struct Nearest {
   real distance = std::numeric_limits<real>::max();
   real side = 0;  // > 0: right of the direction of travel
+  Vec2 point;
 };
 
 Vec2 right_normal(Vec2 a, Vec2 b) {
@@ -38,6 +39,7 @@ Nearest nearest_on(const std::vector<Vec2>& line, bool closed, Vec2 p) {
     if (at_start && (closed || s > 0)) normal = normal + right_normal(line[(s + n - 1) % n], a);
     if (at_end && (closed || s + 2 < n)) normal = normal + right_normal(b, line[(s + 2) % n]);
     best.distance = dist;
+    best.point = q;
     best.side = dot(p - q, normal);
     if (dist == 0) best.side = 0;
   }
@@ -86,13 +88,13 @@ bool polygon_is_simple(const std::vector<Vec2>& poly) {
   return true;
 }
 
-real wall_depth(const WallSpec& wall, Vec2 p) {
-  if (wall.closed) {
-    const real d = distance_to_polyline(wall.points, true, p);
-    return inside_polygon(wall.points, p) ? d : -d;
-  }
-  return signed_distance(wall.points, false, wall.solid_on_right, p);
+WallContact wall_contact(const WallSpec& wall, Vec2 p) {
+  const Nearest n = nearest_on(wall.points, wall.closed, p);
+  const bool inside = wall.closed ? inside_polygon(wall.points, p) : (n.side >= 0) == wall.solid_on_right;
+  return {inside ? n.distance : -n.distance, n.point};
 }
+
+real wall_depth(const WallSpec& wall, Vec2 p) { return wall_contact(wall, p).depth; }
 
 namespace {
 template <class Keep>

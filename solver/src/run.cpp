@@ -190,13 +190,21 @@ void warn_of_particle_noise(const nlohmann::json& energy, const RunOptions& o) {
 
 void warn_of_wall_penetration(const nlohmann::json& walls, const RunOptions& o) {
   const double peak = walls.value("peak_fluid_in_solids", 0.0);
+  const double reflected = walls.value("wall_reflections", 0.0);
+  if (o.on_warning && reflected > 0) {
+    std::ostringstream os;
+    os << "the wall guard moved fluid particles back out of fixed walls " << reflected
+       << " times (numerics.wall_guard \"reflect\"; series wall_penetration/wall_reflections)";
+    o.on_warning(os.str());
+  }
   if (!o.on_warning || peak <= 0) return;
   std::ostringstream os;
   os << "up to " << peak << " fluid particles were inside fixed walls (first at t = " << walls["first_at"].get<double>()
      << " s): water is passing through the walls. Where a flow runs along a wall into a slope, "
         "numerics.continuity_gradient \"plain_at_solids\" keeps it out and the waves as they are; in deep "
         "water at a low c0 the particle noise carries it through, and numerics.delta_sph 0.1 (or a larger c0) "
-        "holds it (docs/solver.md, \"Water through the walls\" and \"The second leak\")";
+        "holds it; numerics.wall_guard \"reflect\" puts back what still gets in (docs/solver.md, \"Water "
+        "through the walls\" and \"The second leak\")";
   o.on_warning(os.str());
 }
 

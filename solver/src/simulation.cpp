@@ -17,6 +17,7 @@ Simulation::Simulation(const Case& c)
     : case_(c),
       kernel_(c.smoothing_length()),
       eos_(c.fluid.rho0, wecopt::speed_of_sound(c), c.fluid.gamma),
+      wall_guard_(case_),
       mass_(c.particle_mass()) {
   for (auto& wall : case_.walls)
     if (wall.motion)
@@ -235,6 +236,7 @@ void Simulation::save_state(std::ostream& out) const {
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->save(out);
   if (verlet()) put_vec(out, p_.u_n), put_vec(out, p_.w_n);
+  if (wall_guard_.active()) put(out, wall_reflections_);
 }
 
 void Simulation::load_state(std::istream& in) {
@@ -250,6 +252,7 @@ void Simulation::load_state(std::istream& in) {
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->load(in);
   if (verlet()) get_vec(in, p_.u_n), get_vec(in, p_.w_n);  // the half-step velocities
+  if (wall_guard_.active()) get(in, wall_reflections_);
   const std::size_t n = p_.x.size();
   if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)))
     throw std::runtime_error("checkpoint is truncated");

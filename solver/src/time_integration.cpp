@@ -134,7 +134,8 @@ void Simulation::finish_solids() {
 }
 
 // What follows the update of positions, velocities and densities, in both
-// schemes: the damping zones, the density filter, VFS/APD, the checks.
+// schemes: the damping zones, the density filter, VFS/APD, the wall guard
+// (after every shift of a position), the checks.
 void Simulation::after_update() {
   damping_pass();
   refresh_neighbours();
@@ -144,7 +145,11 @@ void Simulation::after_update() {
     density_filter_pass();
   }
   { Stopwatch s(times_.surface); surface_pass(); }
-  { Stopwatch s(times_.checks); mark_lost_and_check(); }
+  {
+    Stopwatch s(times_.checks);
+    wall_reflections_ += wall_guard_.apply(p_);
+    mark_lost_and_check();
+  }
   for (const auto& wall : case_.walls)
     if (wall.motion) wall.motion->observe(*this);
 }

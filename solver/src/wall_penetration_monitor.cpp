@@ -4,20 +4,23 @@
 
 #include "wecopt/solver/geometry.hpp"
 #include "wecopt/solver/simulation_view.hpp"
+#include "wecopt/solver/wall_guard.hpp"
 
 namespace wecopt {
 
 namespace {
 
-enum Column { time_s, in_solids };
+enum Column { time_s, in_solids, reflections };
 
 class WallPenetrationMonitor final : public SeriesMonitor {
  public:
-  WallPenetrationMonitor() { series_ = {{"time", "s", {}}, {"fluid_in_solids", "1", {}}}; }
+  WallPenetrationMonitor() {
+    series_ = {{"time", "s", {}}, {"fluid_in_solids", "1", {}}, {"wall_reflections", "1", {}}};
+  }
   std::string name() const override { return "wall_penetration"; }
 
   // Also after a restart, where the series come from the checkpoint.
-  void start(const SimulationView& sim) override { find_fixed_walls(sim.case_spec()); }
+  void start(const SimulationView& sim) override { boxes_ = fixed_wall_boxes(sim.case_spec()); }
 
   void sample(const SimulationView& sim) override {
     const auto& c = sim.case_spec();
@@ -28,7 +31,7 @@ class WallPenetrationMonitor final : public SeriesMonitor {
       if (p.kind[i] != ParticleKind::fluid) continue;
       const Vec2 r{p.x[i], p.z[i]};
       for (const auto& b : boxes_) {
-        if (r.x < b.lo.x || r.x > b.hi.x || r.z < b.lo.z || r.z > b.hi.z) continue;
+        if (!b.contains(r)) continue;
         if (wall_depth(c.walls[b.wall], r) > threshold) {
           ++count;
           break;
@@ -37,10 +40,16 @@ class WallPenetrationMonitor final : public SeriesMonitor {
     }
     series_[time_s].values.push_back(sim.time());
     series_[in_solids].values.push_back(static_cast<double>(count));
+    series_[reflections].values.push_back(static_cast<double>(sim.wall_reflections()));
   }
 
   void restore_series(const std::vector<Series>& s) override {
     if (s.size() == series_.size()) series_ = s;
+    // A checkpoint from before the wall guard: no reflections then.
+    if (s.size() == 2) {
+      series_[time_s] = s[0], series_[in_solids] = s[1];
+      series_[reflections].values.assign(s[0].values.size(), 0.0);
+    }
   }
 
   nlohmann::json figures() const override {
@@ -51,35 +60,14 @@ class WallPenetrationMonitor final : public SeriesMonitor {
     nlohmann::json j = {{"kind", "wall_penetration"},
                         {"peak_fluid_in_solids", *std::max_element(n.begin(), n.end())},
                         {"final_fluid_in_solids", n.back()},
+                        {"wall_reflections", series_[reflections].values.back()},
                         {"first_at", nullptr}};
     if (first != n.end()) j["first_at"] = t[static_cast<std::size_t>(first - n.begin())];
     return j;
   }
 
  private:
-  // A fixed wall's bounding box grown by its thickness and one spacing: a
-  // particle outside it is in no solid of that wall.
-  struct Box {
-    std::size_t wall;
-    Vec2 lo, hi;
-  };
-  void find_fixed_walls(const Case& c) {
-    boxes_.clear();
-    for (std::size_t w = 0; w < c.walls.size(); ++w) {
-      const auto& wall = c.walls[w];
-      if (wall.motion || wall.points.empty()) continue;
-      Box b{w, wall.points.front(), wall.points.front()};
-      for (auto q : wall.points) {
-        b.lo = {std::min(b.lo.x, q.x), std::min(b.lo.z, q.z)};
-        b.hi = {std::max(b.hi.x, q.x), std::max(b.hi.z, q.z)};
-      }
-      const real grow = (wall.layers + 1) * c.dx;
-      b.lo -= Vec2{grow, grow};
-      b.hi += Vec2{grow, grow};
-      boxes_.push_back(b);
-    }
-  }
-  std::vector<Box> boxes_;
+  std::vector<FixedWallBox> boxes_;
 };
 
 }  // namespace

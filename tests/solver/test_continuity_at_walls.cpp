@@ -28,25 +28,13 @@
 using namespace wecopt;
 
 namespace {
-nlohmann::json dam_break_onto_beach(const std::string& continuity_gradient, double end_time) {
-  // The beach rises to 1.8 m, above the run-up (1.47 m measured), so no
-  // water leaves over its top.
-  return {{"name", "dam_break_onto_beach"},
-          {"dx", 0.02},
-          {"end_time", end_time},
-          {"sample_interval", 0.01},
-          {"write_snapshots", false},
-          {"walls", {{{"name", "tank"}, {"polyline", {{0, 1.8}, {0, 0}, {2.0, 0}, {5.6, 1.8}}}, {"solid_side", "right"}}}},
-          {"fluid_regions", {{{"rectangle", {{"min", {0, 0}}, {"max", {1.0, 0.6}}}}}}},
-          {"numerics", {{"continuity_gradient", continuity_gradient}}}};
-}
-
 struct WallRecord {
   double peak_inside = 0, lost = 0;
 };
 
 WallRecord run_onto_beach(const std::string& continuity_gradient, double end_time) {
-  const auto summary = run_in_scratch_folder(dam_break_onto_beach(continuity_gradient, end_time), continuity_gradient);
+  const auto summary = run_in_scratch_folder(
+      dam_break_onto_beach({{"continuity_gradient", continuity_gradient}}, end_time), continuity_gradient);
   EXPECT_EQ(summary["continuity_gradient"], continuity_gradient);
   return {summary["figures"]["wall_penetration"]["peak_fluid_in_solids"], summary["particles"]["lost"]};
 }

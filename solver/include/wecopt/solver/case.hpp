@@ -70,6 +70,9 @@ struct Numerics {
   // derivative of the kernel sum). The corrected form does not see a
   // particle pressed in among a wall's particles: the wall does not push back.
   std::string continuity_gradient = "corrected";
+  // "off" (the thesis) or "reflect": a fluid particle that crosses a fixed
+  // wall's line is mirrored back out (wall_guard.hpp).
+  std::string wall_guard = "off";
   double free_surface_ratio = 0.65;
   double csph_min_det = 0.3;        // below: B_i = I
   int csph_min_neighbours = 10;

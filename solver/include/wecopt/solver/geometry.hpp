@@ -15,6 +15,12 @@ real distance_to_polyline(const std::vector<Vec2>& line, bool closed, Vec2 p);
 bool inside_polygon(const std::vector<Vec2>& poly, Vec2 p);
 // Signed distance into a wall's solid (positive inside the solid).
 real wall_depth(const WallSpec& wall, Vec2 p);
+// The same depth and the point of the wall's surface line nearest to p.
+struct WallContact {
+  real depth;
+  Vec2 nearest;
+};
+WallContact wall_contact(const WallSpec& wall, Vec2 p);
 double polygon_area(const std::vector<Vec2>& poly);
 bool polygon_is_simple(const std::vector<Vec2>& poly);
 

@@ -10,7 +10,8 @@
 //      puts on them (rigid_body.hpp). Or, as an option, Stormer-Verlet
 //      (time_integration.cpp)
 //   4. Shepard density filter every N steps
-//   5. VFS on free-surface particles, APD inside the fluid
+//   5. VFS on free-surface particles, APD inside the fluid; optionally the
+//      fixed walls' no-penetration guard (wall_guard.hpp)
 //   6. lost particles, stability checks
 #include <array>
 #include <iosfwd>
@@ -22,6 +23,7 @@
 #include "wecopt/solver/kernel.hpp"
 #include "wecopt/solver/neighbour_search.hpp"
 #include "wecopt/solver/simulation_view.hpp"
+#include "wecopt/solver/wall_guard.hpp"
 
 namespace wecopt {
 
@@ -53,6 +55,7 @@ class Simulation final : public SimulationView {
   double surface_elevation(double x) const override;
   double vorticity(std::size_t i) const override;
   const std::vector<RigidBody>& bodies() const override { return bodies_; }
+  std::size_t wall_reflections() const override { return wall_reflections_; }
 
   const KernelQuintic& kernel() const { return kernel_; }
   const NeighbourSearch& neighbours() const { return search_; }
@@ -117,6 +120,8 @@ class Simulation final : public SimulationView {
   NeighbourSearch search_;
   ParticleSet p_;
   std::vector<RigidBody> bodies_;
+  WallGuard wall_guard_;
+  std::size_t wall_reflections_ = 0;
   std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   std::vector<real> pressure_term_;  // p / rho^2, per particle, for the momentum pass
   std::vector<real> fluid_weight_;   // 1 for a fluid particle, else 0: a select the loops can vectorise

@@ -34,6 +34,9 @@ class SimulationView {
   virtual double surface_elevation(double x) const = 0;
   // Vorticity of particle i, sum_j V_j (u_j - u_i) x (B_i grad_i W_ij).
   virtual double vorticity(std::size_t i) const = 0;
+  // How many times the wall guard (numerics.wall_guard) has moved a fluid
+  // particle back out of a wall since the run began.
+  virtual std::size_t wall_reflections() const { return 0; }
   // The case's rigid bodies, in the order of its "bodies" array.
   virtual const std::vector<RigidBody>& bodies() const {
     static const std::vector<RigidBody> none;
