@@ -51,6 +51,7 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.vfs_epsilon = r.number("vfs_epsilon", 0.075, 0.0, 1.0);
   n.apd_beta = r.number("apd_beta", 0.04, 0.0, 1.0);
   n.apd_near_surface = r.string("apd_near_surface", "thesis", {"thesis", "tangential"});
+  n.apd_max_shift = r.number("apd_max_shift", 0.0, 0.0, 1.0);
   n.continuity_gradient =
       r.string("continuity_gradient", "corrected", {"corrected", "plain_at_solids", "plain"});
   n.wall_guard = r.string("wall_guard", "off", {"off", "reflect"});

@@ -147,6 +147,7 @@ nlohmann::json summarise(const RunState& s, double wall, long steps_this_run, in
           {"time_integration", s.c.numerics.time_integration},
           {"apd_near_surface", s.c.numerics.apd_near_surface},
           {"continuity_gradient", s.c.numerics.continuity_gradient},
+          {"apd_shifts_capped", s.sim.apd_shifts_capped()},
           {"density_guard",
            {{"mode", s.c.numerics.density_guard},
             {"limit", s.c.numerics.density_guard_limit},

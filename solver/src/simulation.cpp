@@ -237,6 +237,7 @@ void Simulation::save_state(std::ostream& out) const {
     if (wall.motion) wall.motion->save(out);
   if (verlet()) put_vec(out, p_.u_n), put_vec(out, p_.w_n);
   if (wall_guard_.active()) put(out, wall_reflections_);
+  put(out, apd_shifts_capped_);
 }
 
 void Simulation::load_state(std::istream& in) {
@@ -253,6 +254,7 @@ void Simulation::load_state(std::istream& in) {
     if (wall.motion) wall.motion->load(in);
   if (verlet()) get_vec(in, p_.u_n), get_vec(in, p_.w_n);  // the half-step velocities
   if (wall_guard_.active()) get(in, wall_reflections_);
+  get(in, apd_shifts_capped_);
   const std::size_t n = p_.x.size();
   if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)))
     throw std::runtime_error("checkpoint is truncated");

@@ -75,6 +75,14 @@ SurfaceSums surface_sums(const KernelQuintic& kernel, real sw0, real xi, real zi
 // delta r_i = beta sum_j r_ij / |r_ij|^3 r0^2 |delta u_i| dt (2.13), with r0
 // the mean neighbour distance. Both are computed from the state at the end
 // of the step and applied afterwards, so the order of particles is moot.
+//
+// Why the cap (numerics.apd_max_shift): (2.13) is singular as r_ij -> 0. In
+// a flow that holds its lattice the shift is 1e-4 to 1e-3 dx a step, but two
+// particles that have come within 1e-3 dx of each other are thrown apart by
+// 0.4 m in one step, through whatever wall is there (the overtopping flume
+// at d/60, docs/solver.md "APD's singularity"). With the cap at 0.1 dx such a
+// pair moves apart over a few steps instead; elsewhere nothing changes. Off
+// by default, as printed.
 void Simulation::surface_pass() {
   const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
@@ -110,7 +118,9 @@ void Simulation::surface_pass() {
   }
   if (case_.numerics.vfs_symmetric) symmetric_vfs(kernel_sum);
   if (case_.numerics.apd_near_surface == "tangential") keep_tangential_shift_near_surface(sx, sz);
-#pragma omp parallel for schedule(static)
+  const real max_shift = case_.numerics.apd_max_shift * case_.dx;
+  std::size_t capped = 0;
+#pragma omp parallel for schedule(static) reduction(+ : capped)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     if (p_.free_surface[i]) {
@@ -119,10 +129,17 @@ void Simulation::surface_pass() {
         p_.w[i] -= eps * p_.dw[i];
       }
     } else {
-      p_.x[i] += sx[i];
-      p_.z[i] += sz[i];
+      real shift_x = sx[i], shift_z = sz[i];
+      const real length = std::sqrt(shift_x * shift_x + shift_z * shift_z);
+      if (max_shift > 0 && length > max_shift) {
+        shift_x *= max_shift / length, shift_z *= max_shift / length;
+        ++capped;
+      }
+      p_.x[i] += shift_x;
+      p_.z[i] += shift_z;
     }
   }
+  apd_shifts_capped_ += capped;
   if (case_.numerics.vfs_symmetric) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)

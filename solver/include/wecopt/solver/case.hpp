@@ -64,6 +64,9 @@ struct Numerics {
   // free-surface particle only the shift along the surface is kept (Lind et
   // al. 2012), so the surface is not pushed outward.
   std::string apd_near_surface = "thesis";
+  // The largest APD shift of one step, in dx; 0: (2.13) unbounded, as
+  // printed. 0.1 keeps near-coincident pairs from being thrown through walls.
+  double apd_max_shift = 0;
   // The kernel gradient of continuity (2.9): "corrected" (B_i grad W, as
   // printed), "plain_at_solids" (grad W for wall and body neighbours,
   // B_i grad W for fluid ones) or "plain" (grad W for all: the time

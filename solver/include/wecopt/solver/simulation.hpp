@@ -56,6 +56,8 @@ class Simulation final : public SimulationView {
   double vorticity(std::size_t i) const override;
   const std::vector<RigidBody>& bodies() const override { return bodies_; }
   std::size_t wall_reflections() const override { return wall_reflections_; }
+  // How many APD shifts numerics.apd_max_shift has cut short since the run began.
+  std::size_t apd_shifts_capped() const { return apd_shifts_capped_; }
 
   const KernelQuintic& kernel() const { return kernel_; }
   const NeighbourSearch& neighbours() const { return search_; }
@@ -122,6 +124,7 @@ class Simulation final : public SimulationView {
   std::vector<RigidBody> bodies_;
   WallGuard wall_guard_;
   std::size_t wall_reflections_ = 0;
+  std::size_t apd_shifts_capped_ = 0;
   std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   std::vector<real> pressure_term_;  // p / rho^2, per particle, for the momentum pass
   std::vector<real> fluid_weight_;   // 1 for a fluid particle, else 0: a select the loops can vectorise
