@@ -259,6 +259,12 @@ void Simulation::load_state(std::istream& in) {
   if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)))
     throw std::runtime_error("checkpoint is truncated");
   p_.resize(n);
+  // The derived arrays still hold the constructor's values in the
+  // constructor's order. Most are recomputed by evaluate(), but nothing
+  // rewrites a fixed wall particle's acceleration (0), which enters its
+  // extrapolated pressure: left as it was, each would keep some other
+  // particle's t = 0 acceleration for the rest of the run.
+  for (auto* v : {&p_.p, &p_.vol, &p_.ax, &p_.az, &p_.drho, &p_.du, &p_.dw}) v->assign(n, 0);
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
   update_fluid_weights();

@@ -1,0 +1,54 @@
+// A simulation restored from its checkpoint must go on as the uninterrupted
+// one does, to rounding. Until session 10 it did not: load_state kept the
+// derived arrays of the freshly built simulation, in its order, and a fixed
+// wall particle's acceleration, which nothing rewrites and which enters its
+// extrapolated pressure (g - a_w), was some other particle's t = 0 value
+// for the rest of the run. Measured on this case before the fix: 200 steps
+// in, pressures 75.5 Pa and accelerations 7.5 m/s^2 apart right after the
+// load, positions 1.3e-6 m six steps on (340 steps in: 1.2e3 Pa, 1.4e-5 m);
+// after it, 2e-12 Pa, 6e-14 m/s^2 and 1e-16 m.
+//
+// Case: the dam break onto the 1:2 beach (test_helpers.hpp), 200 steps,
+// so that the particles have been re-sorted away from their initial order.
+// Bands: what summing the same pairs in another order gives, with a
+// factor 1e3 of margin (pressures near 1e4 Pa: 1e-8 relative).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "test_helpers.hpp"
+#include "wecopt/solver/simulation.hpp"
+
+using namespace wecopt;
+
+namespace {
+double largest_difference(const ParticleSet& a, const ParticleSet& b, const std::vector<real> ParticleSet::*field) {
+  std::map<int, std::size_t> at;
+  for (std::size_t i = 0; i < b.size(); ++i) at[b.id[i]] = i;
+  double largest = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    largest = std::max(largest, std::abs((a.*field)[i] - (b.*field)[at.at(a.id[i])]));
+  return largest;
+}
+}  // namespace
+
+TEST(CheckpointState, ARestoredSimulationGoesOnAsTheUninterruptedOne) {
+  const Case c = parse_case(dam_break_onto_beach({}, 1.0));
+  Simulation uninterrupted(c);
+  for (int s = 0; s < 200; ++s) uninterrupted.advance();
+  std::stringstream checkpoint;
+  uninterrupted.save_state(checkpoint);
+  Simulation restored(c);
+  restored.load_state(checkpoint);
+  const auto &a = uninterrupted.particles(), &b = restored.particles();
+  const double pressure = largest_difference(a, b, &ParticleSet::p), az = largest_difference(a, b, &ParticleSet::az);
+  std::printf("right after the load: pressure %.3g Pa, vertical acceleration %.3g m/s^2 apart\n", pressure, az);
+  EXPECT_LT(pressure, 1e-4);
+  EXPECT_LT(az, 1e-8);
+  for (int s = 0; s < 6; ++s) uninterrupted.advance(), restored.advance();
+  const double x = largest_difference(a, b, &ParticleSet::x), z = largest_difference(a, b, &ParticleSet::z);
+  std::printf("six steps on: positions %.3g / %.3g m apart\n", x, z);
+  EXPECT_LT(std::max(x, z), 1e-12);
+}
