@@ -233,6 +233,13 @@ Case parse_case(const nlohmann::json& j) {
     });
   }
   r.array("walls", !r.has("tank") && !section_geometry, [&](FieldReader& w, std::size_t i) { read_wall(w, i, c); });
+  // Read only where given, so that the canonical form (the case's hash) of
+  // every case without it stays what it was.
+  if (r.has("initial_perturbation"))
+    r.object("initial_perturbation", true, [&](FieldReader& f) {
+      c.initial_perturbation.amplitude = f.number("amplitude", std::nullopt, 0.0, 0.01);
+      c.initial_perturbation.seed = static_cast<std::uint64_t>(f.integer("seed", std::nullopt, 0, 2147483647));
+    });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
   r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
   // Read before the sections, so a waves section's own zones come after these.

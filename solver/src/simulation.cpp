@@ -4,6 +4,7 @@
 #include <cmath>
 #include <istream>
 #include <ostream>
+#include <random>
 #include <sstream>
 #include <unordered_set>
 
@@ -12,6 +13,27 @@
 #include "stopwatch.hpp"
 
 namespace wecopt {
+
+namespace {
+// Each coordinate moved by a uniform offset in [-a, a] dx. mt19937_64's
+// sequence is fixed by the standard and the offsets are made from its raw
+// output (not a library distribution), so a seed gives the same particles
+// on every platform.
+class LatticeJitter {
+ public:
+  LatticeJitter(const InitialPerturbation& p, real dx) : scale_(p.amplitude * dx), rng_(p.seed) {}
+  Vec2 operator()(Vec2 r) {
+    if (scale_ == 0) return r;
+    const real ox = offset(), oz = offset();
+    return {r.x + ox, r.z + oz};
+  }
+
+ private:
+  real offset() { return scale_ * (2 * static_cast<real>(rng_() >> 11) * 0x1.0p-53 - 1); }
+  real scale_;
+  std::mt19937_64 rng_;
+};
+}  // namespace
 
 Simulation::Simulation(const Case& c)
     : case_(c),
@@ -48,6 +70,7 @@ void Simulation::build_particles() {
   // Fluid starts hydrostatic: each region's free surface is its top.
   // Overlapping regions share lattice points: each point is filled once.
   std::unordered_set<long long> filled;
+  LatticeJitter jitter(case_.initial_perturbation, dx);
   auto key = [dx](Vec2 r) {
     return static_cast<long long>(std::lround(r.x / dx - 0.5)) * 4294967296LL + std::lround(r.z / dx - 0.5);
   };
@@ -56,6 +79,7 @@ void Simulation::build_particles() {
     for (auto q : region.polygon) top = std::max(top, q.z);
     for (Vec2 r : fluid_lattice(region, solids, dx)) {
       if (!filled.insert(key(r)).second) continue;
+      r = jitter(r);
       const real p_hydro = eos_.rho0 * std::abs(case_.gravity.z) * (top - r.z);
       p_.add(ParticleKind::fluid, -1, r, eos_.density(p_hydro));
     }

@@ -2,6 +2,7 @@
 // A case: everything one simulation needs, read from JSON and validated.
 // Geometry, fluid, numerics and gauges are the core; later modules add
 // sections (waves, devices, bodies) through register_case_section.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -106,6 +107,16 @@ struct DampingZone {
   double beta = 10;
 };
 
+// Optional: the fluid's initial lattice displaced at random, each
+// coordinate by a uniform offset in [-amplitude, amplitude] dx, from a
+// seeded generator. Runs that differ only in the seed make an ensemble:
+// the spread of a figure over them is how far the particle noise alone
+// moves it (docs/validation.md, "a figure from one run is one sample").
+struct InitialPerturbation {
+  double amplitude = 0;  // fraction of dx; 0: the lattice as it is
+  std::uint64_t seed = 0;
+};
+
 struct Case {
   std::string name;
   double dx = 0;
@@ -121,6 +132,7 @@ struct Case {
   std::vector<GaugeSpec> gauges;
   std::vector<BodySpec> bodies;
   std::optional<Vec2> domain_min, domain_max;  // particles leaving it are lost
+  InitialPerturbation initial_perturbation;
 
   // Set by a waves section: wave celerity c_w in (2.14), and the largest
   // group velocity for the c0 rule. Zero without waves.
