@@ -5,9 +5,14 @@
 //
 // Bands, fixed before the first run, and why:
 // - Dominant frequency within 2 % of the paddle's: linear wavemaker theory
-//   makes the wave at the paddle's frequency whatever the resolution; the
-//   record holds about 4 periods after the spin-up, and the analysis' tone
-//   search resolves the frequency far finer than that (tests/waves).
+//   makes the wave at the paddle's frequency whatever the resolution. The
+//   record holds about 8 periods after the spin-up (12 in all). With 4
+//   (8 in all, until session 11) the estimate sat 1-2 % high with an sd
+//   of 0.5-0.9 %: over seven runs whose inputs differed by 1e-7, f T
+//   ranged 1.0087-1.0214, and two of seven runs that differed only in
+//   rounding fell outside the band (docs/performance.md, "Is the spread
+//   the float's?"). With 12 periods seven runs of seeds 1-7 of
+//   initial_perturbation (1e-6 dx) gave f T 0.9986-1.0052.
 // - Regular wave height within [0.6, 1.4] of the target: 4 particles per
 //   wave height loses height to numerical dissipation over the travel to
 //   the gauge, the thesis measures +20-25 % at its fine resolution
@@ -64,7 +69,7 @@ GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
 void check_regular_wave(const std::string& c0_rule) {
   const double height = 0.05, period = 0.6;
   TankShape s;
-  s.end_time = 8 * period;
+  s.end_time = 12 * period;
   auto j = flap_tank_json(s, {{"regular", {{"height", height}, {"period", period}}},
                               // 4 per height: coarse on purpose, to fit CI (the default 8 is for studies)
                               {"min_particles_per_height", 4}});
