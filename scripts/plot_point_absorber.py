@@ -4,9 +4,9 @@
     scripts/plot_point_absorber.py OUT.png RUN_DIR[=LABEL] [RUN_DIR[=LABEL] ...]
 
 Each RUN_DIR is the --out of `wecopt sim` on a point-absorber case; the body
-series (series/buoy/*) come from its results.h5 and the figures of merit
-(mean power (6.11)) from its summary.json,
-so the plot says what `wecopt sim` computed and nothing else.
+series (series/buoy/*) come from its results.h5 and the figures (mean power
+(6.11), PTO damping, analysis window) from its summary.json, so the plot
+says what `wecopt sim` computed and nothing else.
 
 It also prints, per run, how much of the mean PTO power is particle noise:
 the PTO power b w^2 is quadratic in the heave velocity w, so noise in w adds
@@ -43,15 +43,11 @@ def load(run_dir, body="buoy"):
 
 def noise_share(t, w, power, figures):
     """Mean recorded power and mean b w_low^2 over the figures' window."""
-    window, wave = figures.get("window"), figures.get("wave")
-    if not window or not wave:
+    window, wave, b = figures.get("window"), figures.get("wave"), figures.get("pto_damping", 0)
+    if not window or not wave or b <= 0:
         return None
     inside = (t >= window["start"]) & (t <= window["end"])
     w_in, p_in = w[inside], power[inside]
-    nonzero = np.abs(w_in) > 0
-    if not nonzero.any() or not np.any(p_in):
-        return None
-    b = np.median(p_in[nonzero] / w_in[nonzero] ** 2)
     dt = np.median(np.diff(t))
     spectrum = np.fft.rfft(w_in - w_in.mean())
     spectrum[np.fft.rfftfreq(len(w_in), dt) > 3 / wave["period"]] = 0
