@@ -84,15 +84,27 @@ TABLE_6_6 = [(1.300, 0.060), (1.200, 0.060), (1.100, 0.057), (1.000, 0.044), (0.
              (0.850, 0.033), (0.800, 0.029), (0.700, 0.029), (0.600, 0.017)]
 
 
-def roll_in_waves(case, T, H):
+# The RAO runs of docs/validation.md (session 12): at c0 = 25 c_g the short
+# waves of Table 6.6 give c0 = 3.9-6 sqrt(g d) in 0.9 m of water, where the
+# thesis' scheme lets the bottom rows through the bed within seconds
+# (docs/solver.md, "The second leak"); delta-SPH with the plain gradient at
+# solids held every wall in that regime. dx = 0.0125 fits the box (8 x 24
+# particles) and the water (72 rows) and costs half of dx = 0.010.
+RAO_NUMERICS = {"delta_sph": 0.1, "continuity_gradient": "plain_at_solids",
+                "wall_guard": "reflect", "apd_max_shift": 0.1}
+
+
+def roll_in_waves(case, T, H, dx=0.010, numerics=None, suffix=""):
     # Section 6.2.4: the roll box hinged at the still-water level 3 m from the
     # flap, d = 0.9 m, flat bottom to 5 m then the 1/2 beach with a damping
     # zone. H / dx is below the waves section's default 8 for most of Table
-    # 6.6 at dx = 0.01: min_particles_per_height is lowered to 1.5 and said so.
-    dx, d, x_box = 0.010, 0.9, 3.0
+    # 6.6 at dx = 0.01: min_particles_per_height is lowered to 1.5 (1.3 at
+    # dx = 0.0125, where case 9 has 1.36) and said so.
+    d, x_box = 0.9, 3.0
     walls, water, shore = flume(dx, d, 5.0, 1.3)
+    extra = {"numerics": numerics} if numerics else {}
     return {
-        "name": f"roll_waves_case{case}",
+        "name": f"roll_waves_case{case}{suffix}", **extra,
         "dx": dx, "end_time": 12 * T + 4.0, "output_interval": 0.5, "sample_interval": 0.005,
         "walls": walls, "fluid_regions": water,
         "bodies": [{
@@ -101,7 +113,8 @@ def roll_in_waves(case, T, H):
             "analysis": {"from_time": 6 * T + 4.0, "wave_height": H, "wave_period": T, "water_depth": d},
         }],
         "gauges": [{"name": "incident", "kind": "elevation", "x": 1.5}],
-        "waves": {"regular": {"height": H, "period": T}, "min_particles_per_height": 1.5,
+        "waves": {"regular": {"height": H, "period": T},
+                  "min_particles_per_height": 1.5 if dx <= 0.010 else 1.3,
                   "damping_zones": [{"x0": 5.0, "x1": shore, "beta": 10}]},
     }
 
@@ -139,4 +152,6 @@ if __name__ == "__main__":
         write(f"roll_decay_dx{round(dx * 1000):03d}.json", roll_decay(dx))
     for k, (T, H) in enumerate(TABLE_6_6, start=1):
         write(f"roll_waves_case{k}.json", roll_in_waves(k, T, H))
+        write(f"roll_waves_case{k}_dx0125.json",
+              roll_in_waves(k, T, H, dx=0.0125, numerics=RAO_NUMERICS, suffix="_dx0125"))
     write("free_box.json", free_box())

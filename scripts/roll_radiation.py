@@ -63,10 +63,11 @@ def wave_part(x, z, xi, zeta, nu):
     return g, gx, gz
 
 
-def solve_roll(beam, draft, omega, panels=120, gauss=16):
+def solve_roll(beam, draft, omega, panels=120, gauss=16, mode="roll"):
     """Added inertia A44 (kg m^2/m), damping B44 (N m s/m) and the damping the
-    far waves carry, for roll at unit rate about the waterline centre.
-    omega = inf gives the rigid-lid (phi = 0) limit."""
+    far waves carry, for roll at unit rate about the waterline centre
+    (mode "heave": A33, B33 for heave at unit rate, the check of the Haskind
+    relation in roll_rao_linear.py). omega = inf gives the rigid-lid (phi = 0) limit."""
     nu = np.inf if np.isinf(omega) else omega * omega / G
     pts = wetted_contour(beam, draft, panels)
     a, b = pts[:-1], pts[1:]
@@ -91,7 +92,7 @@ def solve_roll(beam, draft, omega, panels=120, gauss=16):
             g, gx, gz = wave_part(p[0], p[1], q[..., 0], q[..., 1], nu)
             P[i] += (g * wq).sum(axis=1) * length
             N[i] += ((gx * normal[i, 0] + gz * normal[i, 1]) * wq).sum(axis=1) * length
-    n5 = mid[:, 0] * normal[:, 1] - mid[:, 1] * normal[:, 0]
+    n5 = mid[:, 0] * normal[:, 1] - mid[:, 1] * normal[:, 0] if mode == "roll" else normal[:, 1]
     sigma = np.linalg.solve(N, n5)
     phi = P @ sigma
     added = -RHO * np.sum(phi.real * n5 * length)

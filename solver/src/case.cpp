@@ -52,6 +52,8 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.apd_beta = r.number("apd_beta", 0.04, 0.0, 1.0);
   n.apd_near_surface = r.string("apd_near_surface", "thesis", {"thesis", "tangential"});
   n.apd_max_shift = r.number("apd_max_shift", 0.0, 0.0, 1.0);
+  // Read only where given, so the hash of every case without it is unchanged.
+  if (r.has("apd_density")) n.apd_density = r.string("apd_density", "carried", {"carried", "follows_shift"});
   n.continuity_gradient =
       r.string("continuity_gradient", "corrected", {"corrected", "plain_at_solids", "plain"});
   n.wall_guard = r.string("wall_guard", "off", {"off", "reflect"});

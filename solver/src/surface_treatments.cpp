@@ -98,6 +98,7 @@ void Simulation::surface_pass() {
   const real min_r3 = std::pow(1e-6 * kernel_.h(), 3);
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
+    sx[i] = sz[i] = 0;  // walls and bodies are never shifted
     if (kind[i] != ParticleKind::fluid) continue;
     const real xi = x[i], zi = z[i];
     const std::uint32_t* nb = search_.list(i);
@@ -108,7 +109,6 @@ void Simulation::surface_pass() {
     p_.du[i] = su / sw;
     p_.dw[i] = sv / sw;
     kernel_sum[i] = sw;
-    sx[i] = sz[i] = 0;
     if (!p_.free_surface[i] && inside > 0) {
       const real r0 = sum_r / inside;
       const real uv = std::sqrt(p_.du[i] * p_.du[i] + p_.dw[i] * p_.dw[i]);
@@ -120,7 +120,19 @@ void Simulation::surface_pass() {
   if (case_.numerics.apd_near_surface == "tangential") keep_tangential_shift_near_surface(sx, sz);
   const real max_shift = case_.numerics.apd_max_shift * case_.dx;
   std::size_t capped = 0;
+  if (max_shift > 0) {
 #pragma omp parallel for schedule(static) reduction(+ : capped)
+    for (std::size_t i = 0; i < n; ++i) {
+      const real length = std::sqrt(sx[i] * sx[i] + sz[i] * sz[i]);
+      if (length > max_shift) {
+        sx[i] *= max_shift / length, sz[i] *= max_shift / length;
+        ++capped;
+      }
+    }
+  }
+  apd_shifts_capped_ += capped;
+  if (case_.numerics.apd_density == "follows_shift") density_follows_shift(sx, sz);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     if (p_.free_surface[i]) {
@@ -129,17 +141,10 @@ void Simulation::surface_pass() {
         p_.w[i] -= eps * p_.dw[i];
       }
     } else {
-      real shift_x = sx[i], shift_z = sz[i];
-      const real length = std::sqrt(shift_x * shift_x + shift_z * shift_z);
-      if (max_shift > 0 && length > max_shift) {
-        shift_x *= max_shift / length, shift_z *= max_shift / length;
-        ++capped;
-      }
-      p_.x[i] += shift_x;
-      p_.z[i] += shift_z;
+      p_.x[i] += sx[i];
+      p_.z[i] += sz[i];
     }
   }
-  apd_shifts_capped_ += capped;
   if (case_.numerics.vfs_symmetric) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -184,6 +189,58 @@ void Simulation::keep_tangential_shift_near_surface(std::vector<real>& sx, std::
     const real along = (sx[i] * gx + sz[i] * gz) / g2;
     sx[i] -= along * gx, sz[i] -= along * gz;
   }
+}
+
+// An option beyond the thesis (numerics.apd_density "follows_shift"). APD
+// moves particles without a velocity, so continuity never sees the move: a
+// shift that spreads the rows below the surface leaves their densities, and
+// so their pressures, as they were, and the water takes more room than its
+// mass and density say (the still tank's packing, docs/solver.md). Here each
+// density changes as continuity (2.9) would have changed it had the shift
+// been a velocity times dt: delta rho_i = rho_i sum_j V_j (delta r_i -
+// delta r_j) . B_i grad_i W_ij, with the same gradient as the run's
+// continuity (numerics.continuity_gradient) and B_i from the step's last
+// evaluation, so that a shift and the flow that undoes it cancel in the
+// density. delta r is zero on walls, bodies and the free surface. The shifts
+// sx, sz are those about to be applied (after the cap), at the positions
+// before them.
+void Simulation::density_follows_shift(const std::vector<real>& sx, const std::vector<real>& sz) {
+  const std::size_t n = p_.size();
+  const real support2 = kernel_.support() * kernel_.support();
+  const real *x = p_.x.data(), *z = p_.z.data(), *vol = p_.vol.data(), *fluid = fluid_weight_.data();
+  const real *shift_x = sx.data(), *shift_z = sz.data();
+  const std::string& gradient = case_.numerics.continuity_gradient;
+  const bool plain = gradient == "plain", plain_at_solids = gradient == "plain_at_solids";
+  auto& change = scratch_c_;
+#pragma omp parallel for schedule(dynamic, 512)
+  for (std::size_t i = 0; i < n; ++i) {
+    change[i] = 0;
+    if (p_.kind[i] != ParticleKind::fluid) continue;
+    const real xi = x[i], zi = z[i], sxi = shift_x[i], szi = shift_z[i];
+    const std::uint32_t* nb = search_.list(i);
+    const std::uint32_t m = search_.count(i);
+    // d: V (delta r_i - delta r_j) (x) r_ij f over the neighbours that take
+    // the corrected gradient; solid: the plain divergence over the others.
+    real dxx = 0, dxz = 0, dzx = 0, dzz = 0, solid = 0;
+#pragma omp simd reduction(+ : dxx, dxz, dzx, dzz, solid)
+    for (std::uint32_t a = 0; a < m; ++a) {
+      const std::uint32_t j = nb[a];
+      const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
+      const real in = r2 < support2 ? real(1) : real(0);
+      const real vf = in * vol[j] * kernel_.derivative_over_r<real>(std::sqrt(r2));
+      const real corrected = plain_at_solids ? fluid[j] : real(1);
+      const real ex = sxi - shift_x[j], ez = szi - shift_z[j];
+      dxx += corrected * vf * ex * dx, dxz += corrected * vf * ex * dz;
+      dzx += corrected * vf * ez * dx, dzz += corrected * vf * ez * dz;
+      solid += (1 - corrected) * vf * (ex * dx + ez * dz);
+    }
+    const real div = plain ? dxx + dzz
+                           : p_.b11[i] * dxx + p_.b12[i] * dxz + p_.b21[i] * dzx + p_.b22[i] * dzz + solid;
+    change[i] = p_.rho[i] * div;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == ParticleKind::fluid) p_.rho[i] += change[i];
 }
 
 // An option beyond the thesis: VFS as a symmetric pair exchange. Each pair

@@ -20,27 +20,11 @@
 
 using namespace wecopt;
 
-namespace {
-nlohmann::json still_tank_volume(const std::string& apd_near_surface) {
-  auto j = still_tank_json(0.02, 1.0, 0.4, 3.0);
-  j["sample_interval"] = 0.05;
-  j["numerics"] = {{"time_integration", "verlet"}, {"apd_near_surface", apd_near_surface}};
-  const auto summary = run_in_scratch_folder(j, "apd_" + apd_near_surface);
-  EXPECT_EQ(summary["apd_near_surface"], apd_near_surface);
-  return summary["figures"]["fluid_energy"];
-}
-}  // namespace
-
 TEST(ApdNearSurface, TangentialShiftKeepsAStillTanksVolumeWhereThePrintedOneSwellsIt) {
-  const auto thesis = still_tank_volume("thesis");
-  const auto tangential = still_tank_volume("tangential");
-  const double thesis_rise = thesis["centre_of_mass_rise"], tangential_rise = tangential["centre_of_mass_rise"];
-  const double thesis_packing = thesis["packing_change"], tangential_packing = tangential["packing_change"];
-  std::printf("still tank, 3 s, Verlet: printed APD centre of mass %+.3g mm, packing %+.3g %%; "
-              "tangential %+.3g mm, %+.3g %%\n",
-              1e3 * thesis_rise, 100 * thesis_packing, 1e3 * tangential_rise, 100 * tangential_packing);
-  EXPECT_GT(thesis_rise, 1e-3);
-  EXPECT_LT(thesis_packing, -0.005);
-  EXPECT_LT(std::abs(tangential_rise), 1e-3);
-  EXPECT_LT(std::abs(tangential_packing), 0.005);
+  const auto thesis = still_tank_volume_run({{"time_integration", "verlet"}, {"apd_near_surface", "thesis"}}, "apd_thesis");
+  const auto tangential =
+      still_tank_volume_run({{"time_integration", "verlet"}, {"apd_near_surface", "tangential"}}, "apd_tangential");
+  EXPECT_EQ(thesis["apd_near_surface"], "thesis");
+  EXPECT_EQ(tangential["apd_near_surface"], "tangential");
+  expect_swells_and_keeps("Verlet, printed APD, then tangential", thesis, tangential);
 }

@@ -1,6 +1,8 @@
 #pragma once
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -50,4 +52,31 @@ inline nlohmann::json run_in_scratch_folder(const nlohmann::json& j, const std::
   EXPECT_EQ(summary["status"], "succeeded");
   fs::remove_all(dir);
   return summary;
+}
+
+// The still tank of docs/solver.md, "The still tank's volume": 1.0 m x
+// 0.4 m of water, dx = 0.02, 3 s, with the given numerics; the summary.
+inline nlohmann::json still_tank_volume_run(const nlohmann::json& numerics, const std::string& tag) {
+  auto j = still_tank_json(0.02, 1.0, 0.4, 3.0);
+  j["sample_interval"] = 0.05;
+  j["numerics"] = numerics;
+  return run_in_scratch_folder(j, tag);
+}
+
+// That tank swells under `swells` and keeps its volume under `keeps`. The
+// bands: 1 mm of centre of mass is 0.5 % of the column's mean height, and
+// 0.5 % of packing under a quarter of what the printed APD loses in these
+// 3 s under Verlet (-2.2 %, test_apd_near_surface.cpp).
+inline void expect_swells_and_keeps(const std::string& what, const nlohmann::json& swells,
+                                    const nlohmann::json& keeps) {
+  const auto& a = swells["figures"]["fluid_energy"];
+  const auto& b = keeps["figures"]["fluid_energy"];
+  const double a_rise = a["centre_of_mass_rise"], b_rise = b["centre_of_mass_rise"];
+  const double a_packing = a["packing_change"], b_packing = b["packing_change"];
+  std::printf("still tank, 3 s, %s: centre of mass %+.3g mm, packing %+.3g %%; then %+.3g mm, %+.3g %%\n",
+              what.c_str(), 1e3 * a_rise, 100 * a_packing, 1e3 * b_rise, 100 * b_packing);
+  EXPECT_GT(a_rise, 1e-3);
+  EXPECT_LT(a_packing, -0.005);
+  EXPECT_LT(std::abs(b_rise), 1e-3);
+  EXPECT_LT(std::abs(b_packing), 0.005);
 }

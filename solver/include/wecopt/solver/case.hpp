@@ -68,6 +68,10 @@ struct Numerics {
   // The largest APD shift of one step, in dx; 0: (2.13) unbounded, as
   // printed. 0.1 keeps near-coincident pairs from being thrown through walls.
   double apd_max_shift = 0;
+  // "carried" (as printed: a shifted particle keeps its density) or
+  // "follows_shift": the density changes as the kernel sum does under the
+  // shifts, so APD cannot spread the water without its pressure seeing it.
+  std::string apd_density = "carried";
   // The kernel gradient of continuity (2.9): "corrected" (B_i grad W, as
   // printed), "plain_at_solids" (grad W for wall and body neighbours,
   // B_i grad W for fluid ones) or "plain" (grad W for all: the time

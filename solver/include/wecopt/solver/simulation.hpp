@@ -105,6 +105,7 @@ class Simulation final : public SimulationView {
   void surface_pass();
   void symmetric_vfs(const std::vector<real>& kernel_sum);
   void keep_tangential_shift_near_surface(std::vector<real>& sx, std::vector<real>& sz);
+  void density_follows_shift(const std::vector<real>& sx, const std::vector<real>& sz);
   void damping_pass();  // damping_zone.cpp
   void mark_lost_and_check();
   double next_dt() const;
