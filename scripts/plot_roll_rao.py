@@ -70,7 +70,7 @@ def reading(run_dir):
     roll_tone = tone(t[inside], angle[inside], wave["period"])
     h_measured = mean_height(tg[inside_g], eta[inside_g])
     return {
-        "name": summary.get("case", {}).get("name", os.path.basename(run_dir.rstrip("/"))),
+        "name": summary.get("case", os.path.basename(run_dir.rstrip("/"))),
         "omega": 2 * np.pi / wave["period"], "H": wave["height"], "H_measured": h_measured,
         "rao_half_range": fig["rao"], "rao_tone": roll_tone / (k * wave["height"] / 2),
         "rao_tone_measured_H": roll_tone / (k * h_measured / 2),
