@@ -92,7 +92,7 @@ def main(argv):
               f"  {r['H']:.4f} / {r['H_measured']:.4f}  {r['amplitude_deg']:.2f} / {r['tone_deg']:.2f}"
               f"  {r['rao_half_range']:.3f}  {r['rao_tone']:.3f}  {r['rao_tone_measured_H']:.3f}"
               f"  {r['potential']:.3f}  ({r['periods']} periods)")
-    omegas = np.linspace(4.5, 11.0, 27)
+    omegas = np.union1d(np.linspace(4.5, 11.0, 27), np.linspace(5.6, 6.7, 23))  # dense over the resonance
     curve = [rao(w)[0] for w in omegas]
     wn = natural_frequency()
     plt.figure(figsize=(7, 4.5))
