@@ -76,9 +76,10 @@ await step('form', async () => {
   await page.fill('#study-name', 'browser grid');
   await page.selectOption('#method-kind', 'grid');
   // The calm tank's defaults: depth 0.1, 0.15 x length 0.2, 0.3 at dx = depth / 10,
-  // 0.5 s of still water each, about 2 s of wall time a case on one worker,
-  // so the list can watch the four cases go by.
-  await page.fill('#fixed-json', '{"end_time": 0.5}');
+  // 5 s of still water each, 1-5 s of wall time a case on one worker, so the
+  // list can watch the four cases go by. With 0.5 s a case took 0.14 s on a
+  // fast machine and the study was done before the list had loaded.
+  await page.fill('#fixed-json', '{"end_time": 5}');
   await page.fill('#var-depth-levels', '0.1, 50');
   const answer = page.waitForResponse((r) => r.url().endsWith('/api/v1/studies') && r.request().method() === 'POST');
   await page.click('#submit');
