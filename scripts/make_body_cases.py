@@ -21,20 +21,16 @@ def rect(x0, z0, x1, z1):
     return {"min": [x0, z0], "max": [x1, z1]}
 
 
-def flume(dx, depth, flat, top, beach_slope=0.5, pit=None):
+def flume(dx, depth, flat, top, beach_slope=0.5):
     """Flap at x = 0 hinged at the bottom, flat bottom to `flat`, then a beach
-    rising `beach_slope` (1/2) to `top`. With `pit` (m), the bed goes on
-    behind the flap to a back wall at x = -pit as tall as the flap, a
-    paddle box, so water that gets past the flap stays in the tank instead
-    of leaving the domain. Returns walls, water polygon, and the x where
-    the beach meets the still-water level."""
+    rising `beach_slope` (1/2) to `top`. Returns walls, water polygon, and
+    the x where the beach meets the still-water level."""
     beach_run = top / beach_slope
     shore = flat + depth / beach_slope
-    back = [[-pit, top], [-pit, 0]] if pit else [[-8 * dx, 0]]
     walls = [
         {"name": "flap", "polygon": [[-4 * dx, 0], [0, 0], [0, top], [-4 * dx, top]],
          "motion": {"type": "flap", "hinge": [0, 0]}},
-        {"name": "bottom_and_beach", "polyline": back + [[flat, 0], [flat + beach_run, top]],
+        {"name": "bottom_and_beach", "polyline": [[-8 * dx, 0], [flat, 0], [flat + beach_run, top]],
          "solid_side": "right"},
     ]
     water = [{"polygon": [[0, 0], [flat, 0], [shore, depth], [0, depth]]}]
@@ -104,11 +100,8 @@ def roll_in_waves(case, T, H, dx=0.010, numerics=None, suffix=""):
     # zone. H / dx is below the waves section's default 8 for most of Table
     # 6.6 at dx = 0.01: min_particles_per_height is lowered to 1.5 (1.3 at
     # dx = 0.0125, where case 9 has 1.36) and said so.
-    # The paddle pit: at dx = 0.0125 under these numerics the short waves'
-    # flap let water through (cases 7 and 8 stopped on 170 particles out of
-    # the domain behind it, session 13).
     d, x_box = 0.9, 3.0
-    walls, water, shore = flume(dx, d, 5.0, 1.3, pit=0.3)
+    walls, water, shore = flume(dx, d, 5.0, 1.3)
     extra = {"numerics": numerics} if numerics else {}
     return {
         "name": f"roll_waves_case{case}{suffix}", **extra,
