@@ -65,8 +65,8 @@ def reading(run_dir):
         s, g = f["series"]["roll_box"], f["series"]["incident"]
         t, angle = s["time"][:], s["angle"][:]
         tg, eta = g["time"][:], g["eta"][:]
-    inside = (t >= window["start"]) & (t <= window["end"])
-    inside_g = (tg >= window["start"]) & (tg <= window["end"])
+    inside = (t >= window["start"]) & (t <= window["end"]) & np.isfinite(angle)
+    inside_g = (tg >= window["start"]) & (tg <= window["end"]) & np.isfinite(eta)
     roll_tone = tone(t[inside], angle[inside], wave["period"])
     h_measured = mean_height(tg[inside_g], eta[inside_g])
     return {
