@@ -12,7 +12,8 @@ of summary.json's figures (from 6 T + 4 s to the end):
   target H, which the particle noise and any slow drift of the angle do not
   enter;
 - that tone over the height measured at the `incident` gauge (x = 1.5 m,
-  1.5 m in front of the box: zero-up-crossing mean height, which holds
+  1.5 m in front of the box: zero-up-crossing mean height about the
+  window's mean level, which holds
   what the box reflects too).
 The curve is scripts/roll_rao_linear.py's (I = 0.36 kg m^2 as the body's
 inertia, radiation damping only). The x axis uses the experiment's
@@ -49,7 +50,8 @@ def tone(t, y, period):
 
 
 def mean_height(t, eta):
-    """Zero-up-crossing mean wave height."""
+    """Zero-up-crossing mean wave height, about the record's mean level."""
+    eta = eta - eta.mean()
     up = np.where((eta[:-1] < 0) & (eta[1:] >= 0))[0]
     heights = [eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(up[:-1], up[1:])]
     return float(np.mean(heights)) if heights else float("nan")
