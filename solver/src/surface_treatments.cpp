@@ -206,7 +206,6 @@ void Simulation::keep_tangential_shift_near_surface(std::vector<real>& sx, std::
 // before them.
 void Simulation::density_follows_shift(const std::vector<real>& sx, const std::vector<real>& sz) {
   const std::size_t n = p_.size();
-  const real support2 = kernel_.support() * kernel_.support();
   const real *x = p_.x.data(), *z = p_.z.data(), *vol = p_.vol.data(), *fluid = fluid_weight_.data();
   const real *shift_x = sx.data(), *shift_z = sz.data();
   const std::string& gradient = case_.numerics.continuity_gradient;
@@ -221,13 +220,13 @@ void Simulation::density_follows_shift(const std::vector<real>& sx, const std::v
     const std::uint32_t m = search_.count(i);
     // d: V (delta r_i - delta r_j) (x) r_ij f over the neighbours that take
     // the corrected gradient; solid: the plain divergence over the others.
+    // Pairs past the support add zero (the kernel's derivative is zero there).
     real dxx = 0, dxz = 0, dzx = 0, dzz = 0, solid = 0;
 #pragma omp simd reduction(+ : dxx, dxz, dzx, dzz, solid)
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
       const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
-      const real in = r2 < support2 ? real(1) : real(0);
-      const real vf = in * vol[j] * kernel_.derivative_over_r<real>(std::sqrt(r2));
+      const real vf = vol[j] * kernel_.derivative_over_r<real>(std::sqrt(r2));
       const real corrected = plain_at_solids ? fluid[j] : real(1);
       const real ex = sxi - shift_x[j], ez = szi - shift_z[j];
       dxx += corrected * vf * ex * dx, dxz += corrected * vf * ex * dz;
