@@ -210,6 +210,9 @@ void Simulation::density_follows_shift(const std::vector<real>& sx, const std::v
   const real *shift_x = sx.data(), *shift_z = sz.data();
   const std::string& gradient = case_.numerics.continuity_gradient;
   const bool plain = gradient == "plain", plain_at_solids = gradient == "plain_at_solids";
+  // The corrected share of a pair as arithmetic, not a select on the
+  // option: GCC unswitches a select into two loops and leaves one scalar.
+  const real corrected_base = plain_at_solids ? 0 : 1, corrected_fluid = plain_at_solids ? 1 : 0;
   auto& change = scratch_c_;
 #pragma omp parallel for schedule(dynamic, 512)
   for (std::size_t i = 0; i < n; ++i) {
@@ -227,7 +230,7 @@ void Simulation::density_follows_shift(const std::vector<real>& sx, const std::v
       const std::uint32_t j = nb[a];
       const real dx = xi - x[j], dz = zi - z[j], r2 = dx * dx + dz * dz;
       const real vf = vol[j] * kernel_.derivative_over_r<real>(std::sqrt(r2));
-      const real corrected = plain_at_solids ? fluid[j] : real(1);
+      const real corrected = corrected_base + corrected_fluid * fluid[j];
       const real ex = sxi - shift_x[j], ez = szi - shift_z[j];
       dxx += corrected * vf * ex * dx, dxz += corrected * vf * ex * dz;
       dzx += corrected * vf * ez * dx, dzz += corrected * vf * ez * dz;
