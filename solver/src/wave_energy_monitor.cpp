@@ -1,7 +1,7 @@
 #include "wecopt/solver/wave_energy_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "wecopt/solver/simulation_view.hpp"
 
@@ -19,47 +19,33 @@ class WaveEnergyMonitor final : public SeriesMonitor {
   void sample(const SimulationView& sim) override {  // (3.2)
     const auto& p = sim.particles();
     const auto& c = sim.case_spec();
-    const double m = c.particle_mass(), g = std::abs(c.gravity.z);
+    const double m = c.particle_mass(), g = std::abs(c.gravity.z), rho0 = c.fluid.rho0;
+    const double swl = target_.at("still_water_z").get<double>();
     const double lo = window_.x_center - window_.width / 2, hi = window_.x_center + window_.width / 2;
-    if (!referenced_ && sim.time() >= window_.reference_time) {
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == ParticleKind::fluid) reference_z_[p.id[i]] = p.z[i];
-      referenced_ = true;
+    double kinetic = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == ParticleKind::fluid && p.x[i] >= lo && p.x[i] < hi)
+        kinetic += 0.5 * m * (p.u[i] * p.u[i] + p.w[i] * p.w[i]);
+    // The surface at every dx across the window, each standing for its dx.
+    const int points = std::max(1, static_cast<int>(std::lround(window_.width / c.dx)));
+    double sum_squares = 0;
+    for (int k = 0; k < points; ++k) {
+      const double eta = sim.surface_elevation(lo + (k + 0.5) * window_.width / points) - swl;
+      if (std::isfinite(eta)) sum_squares += eta * eta;  // a dry column holds no water above the level
     }
-    double kinetic = 0, potential = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      if (p.kind[i] != ParticleKind::fluid || p.x[i] < lo || p.x[i] >= hi) continue;
-      kinetic += 0.5 * m * (p.u[i] * p.u[i] + p.w[i] * p.w[i]);
-      const auto ref = referenced_ ? reference_z_.find(p.id[i]) : reference_z_.end();
-      potential += m * g * (p.z[i] - (ref != reference_z_.end() ? ref->second : p.z0[i]));
-    }
+    const double potential = 0.5 * rho0 * g * sum_squares / points;
     series_[0].values.push_back(sim.time());
     series_[1].values.push_back(kinetic / window_.width);
-    series_[2].values.push_back(potential / window_.width);
-    series_[3].values.push_back((kinetic + potential) / window_.width);
+    series_[2].values.push_back(potential);
+    series_[3].values.push_back(kinetic / window_.width + potential);
   }
 
   nlohmann::json figures() const override {
-    return {{"kind", "wave_energy"}, {"x", window_.x_center}, {"width", window_.width},
-            {"reference_time", window_.reference_time}, {"wave", target_}};
+    return {{"kind", "wave_energy"}, {"x", window_.x_center}, {"width", window_.width}, {"wave", target_}};
   }
-  nlohmann::json save() const override {
-    nlohmann::json ids = nlohmann::json::array(), z = nlohmann::json::array();
-    for (const auto& [id, h] : reference_z_) ids.push_back(id), z.push_back(h);
-    return {{"referenced", referenced_}, {"ids", ids}, {"z", z}};
-  }
-  void restore(const nlohmann::json& s) override {
-    referenced_ = s.value("referenced", false);
-    reference_z_.clear();
-    if (s.contains("ids"))
-      for (std::size_t k = 0; k < s["ids"].size(); ++k) reference_z_[s["ids"][k].get<int>()] = s["z"][k].get<double>();
-  }
-
  private:
   EnergyWindow window_;
   nlohmann::json target_;
-  bool referenced_ = false;
-  std::unordered_map<int, double> reference_z_;  // particle id -> still-water height
 };
 
 }  // namespace

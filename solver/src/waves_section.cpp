@@ -185,16 +185,13 @@ void check_gauges(FieldReader& r, const Case& c, const Water& water, double reac
   }
 }
 
-void read_energy_windows(FieldReader& r, Case& c, const Water& water, const Target& t, double paddle_x,
-                         double group_velocity, const nlohmann::json& figures) {
+void read_energy_windows(FieldReader& r, Case& c, const Water& water, const Target& t,
+                         const nlohmann::json& figures) {
   r.array("energy_windows", false, [&](FieldReader& w, std::size_t i) {
     EnergyWindow window;
     window.name = w.string("name", "wave_energy" + std::to_string(i));
     window.x_center = w.number("x", std::nullopt, -inf, inf);
     window.width = w.number("width", t.wavelength, 1e-3, 1e4);
-    // Half the time the waves take to reach the window: the lattice has settled, the window is still still.
-    const double arrival = std::max(0.0, window.x_center - window.width / 2 - paddle_x) / group_velocity;
-    window.reference_time = w.number("reference_time", 0.5 * arrival, 0.0, 1e5);
     if (window.x_center - window.width / 2 < water.x_min || window.x_center + window.width / 2 > water.x_max)
       w.fail("x", "the window [" + num(window.x_center - window.width / 2) + ", " +
                       num(window.x_center + window.width / 2) + "] m must lie inside the water [" + num(water.x_min) +
@@ -305,8 +302,7 @@ void read_waves_section(FieldReader& r, Case& c) {
   figures["g"] = g;
   read_damping_zones(r, c, water, reach);
   check_gauges(r, c, water, reach);
-  read_energy_windows(r, c, water, t, figures["paddle_x"].get<double>(),
-                      waves::group_velocity(design.wave_number, t.depth, g), figures);
+  read_energy_windows(r, c, water, t, figures);
   const std::size_t wall = paddles.front().wall;
   const bool absorbs = absorption.has_value();
   c.monitors.push_back([wall, absorbs, figures](const Case&) { return make_paddle_monitor(wall, absorbs, figures); });

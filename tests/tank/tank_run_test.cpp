@@ -23,11 +23,16 @@
 //   few peak periods is one noisy realisation. Hm0 within [0.5, 1.5] of
 //   the sea's: the same dissipation and reflection as above, at 3
 //   particles per Hm0.
+// - The energy window's potential part (3.2) within [0.5, 1.5] of
+//   rho g <eta^2> / 2 at the gauge at its centre (session 14): the window
+//   spans a wavelength over which the coarse wave changes height.
 #include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "tank_case.hpp"
 #include "wecopt/solver/case.hpp"
@@ -43,6 +48,7 @@ namespace {
 
 struct GaugeRecord {
   std::vector<double> t, eta;
+  std::map<std::string, std::map<std::string, std::vector<double>>> series;  // every monitor's
 };
 
 GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
@@ -60,7 +66,7 @@ GaugeRecord run_tank(const nlohmann::json& j, const std::string& dir_name) {
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const auto series = read_all_series((dir / "results.h5").string());
   std::filesystem::remove_all(dir);
-  return {series.at("gauge").at("time"), series.at("gauge").at("eta")};
+  return {series.at("gauge").at("time"), series.at("gauge").at("eta"), series};
 }
 
 }  // namespace
@@ -72,7 +78,8 @@ void check_regular_wave(const std::string& c0_rule) {
   s.end_time = 12 * period;
   auto j = flap_tank_json(s, {{"regular", {{"height", height}, {"period", period}}},
                               // 4 per height: coarse on purpose, to fit CI (the default 8 is for studies)
-                              {"min_particles_per_height", 4}});
+                              {"min_particles_per_height", 4},
+                              {"energy_windows", {{{"name", "energy"}, {"x", 0.5}}}}});
   j["numerics"]["c0_rule"] = c0_rule;
   const auto r = run_tank(j, "wecopt_tank_regular_" + c0_rule);
   const auto wave = waves::RegularWave::from_period(height, period, s.depth);
@@ -87,6 +94,28 @@ void check_regular_wave(const std::string& c0_rule) {
   EXPECT_NEAR(f * period, 1.0, 0.02);
   EXPECT_GT(h / height, 0.6);
   EXPECT_LT(h / height, 1.4);
+
+  // The energy window (3.2) about the gauge, over the same whole periods:
+  // its potential part against rho g <eta^2> / 2 at the gauge. The window
+  // spans a wavelength around the gauge and the wave changes along it, so
+  // the band is wide; (3.2) summed per particle read -40 J/m^2 against 3 in
+  // a tank like this one (docs/waves.md).
+  const auto& e = r.series.at("energy");
+  const double from = o.spin_up_end, to = from + std::floor((r.t.back() - from) / period) * period;
+  double potential = 0, eta2 = 0, eta_mean = 0;
+  int n = 0, m = 0;
+  for (std::size_t i = 0; i < e.at("time").size(); ++i)
+    if (e.at("time")[i] >= from && e.at("time")[i] < to) potential += e.at("potential")[i], ++n;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= from && r.t[i] < to) eta_mean += r.eta[i], ++m;
+  eta_mean /= m;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= from && r.t[i] < to) eta2 += (r.eta[i] - eta_mean) * (r.eta[i] - eta_mean);
+  ASSERT_GT(n, 0);
+  const double gauge_potential = 0.5 * 1000 * 9.81 * eta2 / m;
+  std::printf("energy window: potential %.4f J/m^2 against %.4f from the gauge\n", potential / n, gauge_potential);
+  EXPECT_GT(potential / n / gauge_potential, 0.5);
+  EXPECT_LT(potential / n / gauge_potential, 1.5);
 }
 
 TEST(TankRun, RegularWaveHasThePaddleFrequencyAndAboutTheTargetHeight) { check_regular_wave("group_velocity"); }
