@@ -40,7 +40,19 @@ void NeighbourSearch::rebuild(ParticleSet& p) {
   p.permute(order_);
 
   count_.resize(n);
+  padded_.resize(n);
   const real rc2 = cutoff_ * cutoff_;
+  // Padding partners: the first and the last wall particle in cell order,
+  // at opposite corners of the tank. One at the cutoff or beyond at the
+  // rebuild stays past the support until the next rebuild (each particle
+  // moves at most half the skin), and walls are never lost.
+  std::uint32_t pads[2] = {0, 0};
+  int pad_candidates = 0;
+  for (std::size_t i = 0; i < n && pad_candidates == 0; ++i)
+    if (p.kind[i] == ParticleKind::wall) pads[pad_candidates++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = n; i-- > 0 && pad_candidates == 1;)
+    if (p.kind[i] == ParticleKind::wall) pads[pad_candidates++] = static_cast<std::uint32_t>(i);
+  stride_ = round_up(stride_, kListPad);
   for (;;) {
     list_.resize(n * stride_);
     std::uint32_t longest = 0;
@@ -52,25 +64,47 @@ void NeighbourSearch::rebuild(ParticleSet& p) {
         // (Adami et al. 2012) and a body's load is the fluid's reaction.
         const bool solid = p.kind[i] == ParticleKind::wall || p.kind[i] == ParticleKind::body;
         const real xi = p.x[i], zi = p.z[i];
+        const real *x = p.x.data(), *z = p.z.data();
+        const ParticleKind* kind = p.kind.data();
         std::uint32_t* row = &list_[i * stride_];
-        for_each_candidate({xi, zi}, [&](std::uint32_t j) {
-          if (j == i) return;
-          if (solid && p.kind[j] != ParticleKind::fluid) return;
-          const real dx = xi - p.x[j], dz = zi - p.z[j];
-          if (dx * dx + dz * dz >= rc2) return;
-          if (m < stride_) row[m] = j;
-          ++m;
+        const std::uint32_t last_slot = static_cast<std::uint32_t>(stride_ - 1);
+        // Branch-free: every candidate is written, and kept by counting it.
+        // Past the row's end the last slot is overwritten; the list is then
+        // rebuilt with a longer stride anyway.
+        for_each_candidate_run({xi, zi}, [&](std::uint32_t first, std::uint32_t end) {
+          for (std::uint32_t j = first; j < end; ++j) {
+            const real dx = xi - x[j], dz = zi - z[j];
+            const bool keep = (dx * dx + dz * dz < rc2) & (j != i) & (!solid | (kind[j] == ParticleKind::fluid));
+            row[std::min(m, last_slot)] = j;
+            m += keep;
+          }
         });
       }
       count_[i] = std::min<std::uint32_t>(m, static_cast<std::uint32_t>(stride_));
+      padded_[i] = count_[i];
+      if (m < stride_ && pad_candidates > 0) pad(p, i, pads, pad_candidates, rc2);
       longest = std::max(longest, m);
     }
-    if (longest <= stride_) break;
-    stride_ = longest + longest / 4;  // a denser packing than expected: grow once and redo
+    if (longest < stride_) break;  // a full row could have lost its last entry to the overwrite above
+    stride_ = round_up(longest + longest / 4, kListPad);  // a denser packing than expected: grow once and redo
   }
   x_built_ = p.x;
   z_built_ = p.z;
   ++rebuilds_;
+}
+
+void NeighbourSearch::pad(const ParticleSet& p, std::size_t i, const std::uint32_t* pads, int candidates, real rc2) {
+  std::uint32_t far = pads[0];
+  real far2 = -1;
+  for (int c = 0; c < candidates; ++c) {
+    const real dx = p.x[i] - p.x[pads[c]], dz = p.z[i] - p.z[pads[c]], r2 = dx * dx + dz * dz;
+    if (r2 > far2) far = pads[c], far2 = r2;
+  }
+  if (far2 < rc2) return;
+  const std::uint32_t m = count_[i], end = static_cast<std::uint32_t>(round_up(m, kListPad));
+  std::uint32_t* row = &list_[i * stride_];
+  for (std::uint32_t a = m; a < end; ++a) row[a] = far;
+  padded_[i] = end;
 }
 
 bool NeighbourSearch::needs_rebuild(const ParticleSet& p) const {
@@ -86,7 +120,7 @@ bool NeighbourSearch::needs_rebuild(const ParticleSet& p) const {
 }
 
 std::size_t NeighbourSearch::bytes_per_particle() const {
-  return (stride_ + 1) * sizeof(std::uint32_t) + 2 * sizeof(std::uint32_t) + 2 * sizeof(real);
+  return (stride_ + 2) * sizeof(std::uint32_t) + 2 * sizeof(std::uint32_t) + 2 * sizeof(real);
 }
 
 }  // namespace wecopt

@@ -42,13 +42,13 @@ void Simulation::volume_pass() {
   const bool single = single_precision_pairs();
   double count_sum = 0;
   std::size_t fluid = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : count_sum, fluid)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(+ : count_sum, fluid)
+  for (auto [i, end] = all_work_.this_thread(); i < end; ++i) {
     const ParticleKind k = p_.kind[i];
     if (k == ParticleKind::lost) continue;
     const real xi = p_.x[i], zi = p_.z[i];
     const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
+    const std::uint32_t m = search_.padded_count(i);
     if (k == ParticleKind::fluid) {
       std::uint32_t inside = 0;
       const real sum = w0 + (single ? kernel_sum<float>(kernel_, xi, zi, x, z, nb, m, support2, inside)
@@ -151,13 +151,13 @@ void Simulation::correction_and_rates_sweep() {
   const bool plain_continuity = case_.numerics.continuity_gradient == "plain";
   const ParticleKind* kind = p_.kind.data();
   real accel_max2 = 0;
-#pragma omp parallel for schedule(dynamic, 512) reduction(max : accel_max2)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(max : accel_max2)
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
     if (kind[i] != ParticleKind::fluid) continue;
     const real xi = x[i], zi = z[i];
     const P ui = u[i], wi = w[i], rhoi = rho[i], pi_rho2 = pr2[i];
     const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
+    const std::uint32_t m = search_.padded_count(i);
     // a: -alpha (symmetric); d: V u_ij (x) r_ij f; m: the (2.10) pair
     // weight -rho_i (p_i / rho_i^2 + p_j / rho_j^2) + (K nu rho0 / rho_i)
     // u_ij . r_ij / (r^2 + eta^2) times V r_ij f. Pairs past the support add zero.

@@ -48,7 +48,7 @@ Simulation::Simulation(const Case& c)
   search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
                     case_.numerics.neighbour_skin * kernel_.support());
   search_.rebuild(p_);
-  update_fluid_weights();
+  after_rebuild();
   place_walls(0);
   place_bodies();
   evaluate();
@@ -113,14 +113,28 @@ void Simulation::refresh_neighbours() {
   Stopwatch s(times_.search);
   if (!search_.needs_rebuild(p_)) return;
   search_.rebuild(p_);
-  update_fluid_weights();
+  after_rebuild();
 }
 
-void Simulation::update_fluid_weights() {
+void Simulation::after_rebuild() {
   const std::size_t n = p_.size();
   fluid_weight_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) fluid_weight_[i] = p_.kind[i] == ParticleKind::fluid ? 1 : 0;
+  // A pair costs about the same in every sweep; the constant is a
+  // particle's own work (its sums' reduction, the stores). A solid's volume
+  // pass sums four quantities per pair against the fluid's one.
+  constexpr std::uint64_t own = 8;
+  fluid_work_.balance(n, [&](std::size_t i) -> std::uint64_t {
+    return p_.kind[i] == ParticleKind::fluid ? search_.padded_count(i) + own : 0;
+  });
+  all_work_.balance(n, [&](std::size_t i) -> std::uint64_t {
+    switch (p_.kind[i]) {
+      case ParticleKind::fluid: return search_.padded_count(i) + own;
+      case ParticleKind::lost: return 0;
+      default: return 3 * search_.padded_count(i) / 2 + own;
+    }
+  });
 }
 
 void Simulation::evaluate() {
@@ -291,7 +305,7 @@ void Simulation::load_state(std::istream& in) {
   for (auto* v : {&p_.p, &p_.vol, &p_.ax, &p_.az, &p_.drho, &p_.du, &p_.dw}) v->assign(n, 0);
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
   search_.rebuild(p_);
-  update_fluid_weights();
+  after_rebuild();
   place_walls(time_);
   place_bodies();
   // Under Verlet the uninterrupted run took these rates with the velocities

@@ -13,12 +13,12 @@ void Simulation::density_filter_pass() {
   const real w0 = kernel_.value(0);
   auto& filtered = scratch_a_;
   const real *x = p_.x.data(), *z = p_.z.data(), *rho = p_.rho.data();
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
     if (p_.kind[i] != ParticleKind::fluid) continue;
     const real xi = p_.x[i], zi = p_.z[i];
     const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
+    const std::uint32_t m = search_.padded_count(i);
     real sw = w0, srho = w0 * p_.rho[i];
 #pragma omp simd reduction(+ : sw, srho)
     for (std::uint32_t a = 0; a < m; ++a) {
@@ -96,13 +96,13 @@ void Simulation::surface_pass() {
   const float *uf = single_.u.data(), *wf = single_.w.data(), *fluidf = single_.fluid.data();
   // Keeps 1 / r^3 finite for coincident particles, which add nothing.
   const real min_r3 = std::pow(1e-6 * kernel_.h(), 3);
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
     sx[i] = sz[i] = 0;  // walls and bodies are never shifted
     if (kind[i] != ParticleKind::fluid) continue;
     const real xi = x[i], zi = z[i];
     const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
+    const std::uint32_t m = search_.padded_count(i);
     const auto [sw, su, sv, sum_r, shx, shz, inside] =
         single ? surface_sums<float>(kernel_, w0, xi, zi, uf[i], wf[i], x, z, uf, wf, fluidf, nb, m, support2, min_r3)
                : surface_sums<real>(kernel_, w0, xi, zi, u[i], w[i], x, z, u, w, fluid, nb, m, support2, min_r3);
@@ -168,8 +168,8 @@ void Simulation::keep_tangential_shift_near_surface(std::vector<real>& sx, std::
   const real support2 = kernel_.support() * kernel_.support();
   const real *x = p_.x.data(), *z = p_.z.data(), *vol = p_.vol.data();
   const std::uint8_t* surface = p_.free_surface.data();
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
     if (p_.kind[i] != ParticleKind::fluid || surface[i] || (sx[i] == 0 && sz[i] == 0)) continue;
     const real xi = x[i], zi = z[i];
     const std::uint32_t* nb = search_.list(i);
@@ -214,13 +214,13 @@ void Simulation::density_follows_shift(const std::vector<real>& sx, const std::v
   // option: GCC unswitches a select into two loops and leaves one scalar.
   const real corrected_base = plain_at_solids ? 0 : 1, corrected_fluid = plain_at_solids ? 1 : 0;
   auto& change = scratch_c_;
-#pragma omp parallel for schedule(dynamic, 512)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
     change[i] = 0;
     if (p_.kind[i] != ParticleKind::fluid) continue;
     const real xi = x[i], zi = z[i], sxi = shift_x[i], szi = shift_z[i];
     const std::uint32_t* nb = search_.list(i);
-    const std::uint32_t m = search_.count(i);
+    const std::uint32_t m = search_.padded_count(i);
     // d: V (delta r_i - delta r_j) (x) r_ij f over the neighbours that take
     // the corrected gradient; solid: the plain divergence over the others.
     // Pairs past the support add zero (the kernel's derivative is zero there).

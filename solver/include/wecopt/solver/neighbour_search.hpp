@@ -4,6 +4,13 @@
 // a Verlet list of everything within the support plus a skin. The lists
 // are rebuilt only when some particle has moved half the skin, and every
 // pass of a step reuses them.
+//
+// Each list is padded to a multiple of kListPad entries with a wall
+// particle beyond the cutoff (`padded_count`): the pair sweeps are written
+// so that a pair past the support adds an exact zero, and a padded list
+// runs wholly in vector lanes instead of ending in a scalar loop, which
+// took 14 % of the fused sweep (perf, dam break, 2026-12-20).
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +30,11 @@ class NeighbourSearch {
   bool needs_rebuild(const ParticleSet& p) const;
 
   std::uint32_t count(std::size_t i) const { return count_[i]; }
+  // count(i) rounded up with far padding; for loops whose every pair term
+  // is zero past the support. Equal to count(i) where no wall particle is
+  // far enough from i.
+  std::uint32_t padded_count(std::size_t i) const { return padded_[i]; }
+  static constexpr std::size_t kListPad = 8;
   const std::uint32_t* list(std::size_t i) const { return &list_[i * stride_]; }
   std::size_t stride() const { return stride_; }
   real cutoff() const { return cutoff_; }
@@ -44,11 +56,25 @@ class NeighbourSearch {
       }
     }
   }
+  // The same candidates as runs [first, end) of consecutive particles: the
+  // cells of one row are consecutive in the cell order.
+  template <class F>
+  void for_each_candidate_run(Vec2 r, F&& f) const {
+    const int ci = cell_coord(r.x, lo_.x), ck = cell_coord(r.z, lo_.z);
+    const int c0 = std::max(ci - 1, 0), c1 = std::min(ci + 1, nx_ - 1);
+    if (c1 < c0) return;
+    for (int k = std::max(ck - 1, 0); k <= std::min(ck + 1, nz_ - 1); ++k) {
+      const std::size_t row = static_cast<std::size_t>(k) * nx_;
+      f(cell_start_[row + c0], cell_start_[row + c1 + 1]);
+    }
+  }
   std::size_t bytes_per_particle() const;
 
  private:
   int cell_coord(real v, real lo) const { return static_cast<int>((v - lo) * inv_cell_); }
   std::size_t cell_of(real x, real z) const;
+  void pad(const ParticleSet& p, std::size_t i, const std::uint32_t* pads, int candidates, real rc2);
+  static std::size_t round_up(std::size_t m, std::size_t to) { return (m + to - 1) / to * to; }
 
   Vec2 lo_, hi_;
   real cutoff_ = 0, skin_ = 0, inv_cell_ = 0;
@@ -58,7 +84,7 @@ class NeighbourSearch {
   std::vector<std::uint32_t> cell_start_;  // nx*nz + 2 entries: last bin holds lost particles
   std::vector<std::uint32_t> cell_;        // per particle, before sorting
   std::vector<std::uint32_t> order_;
-  std::vector<std::uint32_t> count_, list_;
+  std::vector<std::uint32_t> count_, padded_, list_;
   std::vector<real> x_built_, z_built_;     // positions at the last rebuild
 };
 

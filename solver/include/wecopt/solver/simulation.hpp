@@ -24,6 +24,7 @@
 #include "wecopt/solver/neighbour_search.hpp"
 #include "wecopt/solver/simulation_view.hpp"
 #include "wecopt/solver/wall_guard.hpp"
+#include "wecopt/solver/work_partition.hpp"
 
 namespace wecopt {
 
@@ -84,7 +85,7 @@ class Simulation final : public SimulationView {
   void build_particles();
   void place_walls(double t);
   void refresh_neighbours();  // rebuilds the lists when they may miss a pair
-  void update_fluid_weights();
+  void after_rebuild();  // per-particle weights and the thread partitions follow the new order
   void evaluate();            // rates at the current state
   void equation_of_state_pass();
   void volume_pass();
@@ -129,6 +130,8 @@ class Simulation final : public SimulationView {
   std::vector<real> scratch_a_, scratch_b_, scratch_c_, vfs_du_, vfs_dw_;
   std::vector<real> pressure_term_;  // p / rho^2, per particle, for the momentum pass
   std::vector<real> fluid_weight_;   // 1 for a fluid particle, else 0: a select the loops can vectorise
+  WorkPartition fluid_work_;         // the passes over the fluid alone
+  WorkPartition all_work_;           // the volume pass, which also visits walls and bodies
   // Float copies of the neighbour-side fields, for numerics.pair_precision = "float".
   struct SinglePrecisionFields {
     std::vector<float> u, w, vol, rho, pr2, fluid;
