@@ -170,7 +170,11 @@ void Simulation::correction_and_rates_sweep() {
     for (std::uint32_t a = 0; a < m; ++a) {
       const std::uint32_t j = nb[a];
       const P dx = static_cast<P>(xi - x[j]), dz = static_cast<P>(zi - z[j]), r2 = dx * dx + dz * dz;
-      const P f = kernel_.derivative_over_r<P>(std::sqrt(r2));  // grad_i W_ij = f r_ij
+      // grad_i W_ij = f r_ij, f = W'(r) / r; one division serves f and the
+      // viscous term's 1 / (r^2 + eta^2).
+      const P r = std::sqrt(r2), r_safe = kernel_.safe_r<P>(r), soft2 = r2 + eta2_p;
+      const P inv = P(1) / (r_safe * soft2);
+      const P f = kernel_.derivative<P>(r) * soft2 * inv;
       const P vf = vol[j] * f;
       const P fx = vf * dx, fz = vf * dz;
       axx += fx * dx, axz += fx * dz, azz += fz * dz;
@@ -182,7 +186,7 @@ void Simulation::correction_and_rates_sweep() {
       } else {
         dux += uij * fx, duz += uij * fz, dwx += wij * fx, dwz += wij * fz;
       }
-      const P weight = pressure_factor * (pi_rho2 + pr2[j]) + viscous_factor * (uij * dx + wij * dz) / (r2 + eta2_p);
+      const P weight = pressure_factor * (pi_rho2 + pr2[j]) + viscous_factor * (uij * dx + wij * dz) * r_safe * inv;
       mx += weight * fx, mz += weight * fz;
       if constexpr (WithDiffusion) {
         const P rho_t = (rho[j] - rhoi) - hydro_p * dz;  // rho_j^H - rho_i^H = rho0 g (z_i - z_j) / c0^2

@@ -38,7 +38,10 @@ class KernelQuintic {
   // (dW/dr) / r, finite at r = 0 (where it is 0 by symmetry): the factor
   // f_ij of grad_i W_ij = f_ij r_ij.
   template <class T = real>
-  T derivative_over_r(std::type_identity_t<T> r) const { return derivative<T>(r) / (r > T(min_r_) ? r : T(min_r_)); }
+  T derivative_over_r(std::type_identity_t<T> r) const { return derivative<T>(r) / safe_r<T>(r); }
+  // The r that derivative_over_r divides by.
+  template <class T = real>
+  T safe_r(std::type_identity_t<T> r) const { return r > T(min_r_) ? r : T(min_r_); }
 
   // grad_i W_ij for r_ij = r_i - r_j with |r_ij| = r > 0.
   Vec2 gradient(Vec2 rij, real r) const { return rij * (derivative(r) / r); }
