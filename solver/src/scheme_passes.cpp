@@ -35,7 +35,6 @@ real kernel_sum(const KernelQuintic& kernel, real xi, real zi, const real* x, co
 // Walls: pressure from the surrounding fluid (Adami, Hu & Adams 2012,
 // J. Comput. Phys. 231, eq. 27), density by the inverse equation of state.
 void Simulation::volume_pass() {
-  const std::size_t n = p_.size();
   const real w0 = kernel_.value(0), support2 = kernel_.support() * kernel_.support();
   const Vec2 g = case_.gravity;
   const real *x = p_.x.data(), *z = p_.z.data(), *rho = p_.rho.data(), *pres = p_.p.data();
@@ -126,7 +125,6 @@ void Simulation::fill_single_precision_copies() {
 
 template <bool WithDiffusion, class P, bool PlainAtSolids>
 void Simulation::correction_and_rates_sweep() {
-  const std::size_t n = p_.size();
   const real min_det = case_.numerics.csph_min_det;
   const std::uint32_t min_nb = static_cast<std::uint32_t>(case_.numerics.csph_min_neighbours);
   const real surface_count = case_.numerics.free_surface_ratio * mean_neighbours_;

@@ -164,7 +164,6 @@ void Simulation::surface_pass() {
 // kernel, so they do not count as a surface). "There" is within the support
 // of a free-surface particle.
 void Simulation::keep_tangential_shift_near_surface(std::vector<real>& sx, std::vector<real>& sz) {
-  const std::size_t n = p_.size();
   const real support2 = kernel_.support() * kernel_.support();
   const real *x = p_.x.data(), *z = p_.z.data(), *vol = p_.vol.data();
   const std::uint8_t* surface = p_.free_surface.data();
