@@ -42,6 +42,9 @@ pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
 file(GLOB_RECURSE WECOPT_SOLVER_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/solver/*.cpp ${CMAKE_SOURCE_DIR}/solver/*.hpp)
 list(SORT WECOPT_SOLVER_SOURCES)
+# An edit to any of them re-runs this configure step, so the hash follows
+# the contents and not only the list of files.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${WECOPT_SOLVER_SOURCES})
 set(_hash_input "")
 foreach(f ${WECOPT_SOLVER_SOURCES})
   file(SHA256 ${f} _h)

@@ -116,11 +116,12 @@ int analyze_main(int argc, char** argv) {
     if (figures.contains("paddle") || device.empty())
       analysis = analyze_wave_run(read_all_series((root / "results.h5").string()), figures, options);
     if (!device.empty()) analysis["devices"] = device;
+    add_overtopping_at_incident_height(analysis);
     std::ofstream(root / "analysis.json") << analysis.dump(1) << "\n";
     if (analysis.contains("wave")) print_table(analysis);
     if (!device.empty()) {
       std::printf("\n");
-      print_device_report(device);
+      print_device_report(analysis["devices"]);
     }
     std::printf("\nwritten to %s\n", (root / "analysis.json").string().c_str());
     return 0;

@@ -39,6 +39,18 @@ nlohmann::json device_report(const std::string& dir, const nlohmann::json& summa
   return devices::device_figures(dir, window);
 }
 
+void add_overtopping_at_incident_height(nlohmann::json& analysis) {
+  if (!analysis.contains("devices") || !analysis["devices"].contains(devices::overtopping_monitor_name)) return;
+  if (!analysis.contains("reflection")) return;
+  const auto& r = analysis["reflection"];
+  const double Hi = number_or_nan(r, "incident_height_m");
+  if (!(Hi > 0)) return;
+  auto& o = analysis["devices"][devices::overtopping_monitor_name];
+  o["at_incident_height"] = devices::overtopping_at_wave_height(o, Hi);
+  o["at_incident_height"]["wave_height_from"] = "Goda & Suzuki incident height between the gauges at x = " +
+                                                r["gauge_x"][0].dump() + " and " + r["gauge_x"][1].dump() + " m";
+}
+
 void print_device_report(const nlohmann::json& d) {
   if (d.contains(devices::owc_chamber_monitor_name)) {
     const auto& c = d[devices::owc_chamber_monitor_name];
@@ -71,6 +83,13 @@ void print_device_report(const nlohmann::json& d) {
     std::printf("  q / sqrt(g H^3)               %10.4g; %s: %.4g (ratio %.3g)\n", number_or_nan(o, "dimensionless_rate"),
                 o.value("predicted_by", std::string("no prediction")).c_str(),
                 number_or_nan(o, "predicted_dimensionless_rate"), number_or_nan(o, "ratio_to_prediction"));
+    if (o.contains("at_incident_height")) {
+      const auto& i = o["at_incident_height"];
+      std::printf("  at the incident H = %.4g m:   %10.4g; Rc/H = %.4g, %s: %.4g (ratio %.3g)\n",
+                  number_or_nan(i, "wave_height_m"), number_or_nan(i, "dimensionless_rate"),
+                  number_or_nan(i, "relative_freeboard"), i.value("predicted_by", std::string("no prediction")).c_str(),
+                  number_or_nan(i, "predicted_dimensionless_rate"), number_or_nan(i, "ratio_to_prediction"));
+    }
   }
 }
 

@@ -15,6 +15,11 @@ namespace wecopt::cli {
 nlohmann::json device_report(const std::string& dir, const nlohmann::json& summary_figures,
                              std::optional<double> start, std::optional<double> until);
 
+// Beside the overtopping rate against the target height, the same rate
+// against the incident height that the two-gauge reflection analysis
+// measured, when the run has both ("devices.overtopping.at_incident_height").
+void add_overtopping_at_incident_height(nlohmann::json& analysis);
+
 void print_device_report(const nlohmann::json& devices);
 
 }  // namespace wecopt::cli

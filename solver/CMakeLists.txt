@@ -5,7 +5,10 @@ target_include_directories(wecopt_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
                                          PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(wecopt_solver PUBLIC nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                                     PRIVATE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
-target_compile_definitions(wecopt_solver PRIVATE WECOPT_SOLVER_VERSION="${WECOPT_SOLVER_VERSION}")
+# Only run.cpp reads the version: a define on the whole target would make
+# every edit recompile every solver file.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/run.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "WECOPT_SOLVER_VERSION=\"${WECOPT_SOLVER_VERSION}\"")
 
 # Wave theory and record analysis: no SPH inside, usable on its own.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/waves/CMakeLists.txt)

@@ -47,8 +47,7 @@ Simulation::Simulation(const Case& c)
   build_particles();
   search_.configure(*case_.domain_min, *case_.domain_max, kernel_.support(),
                     case_.numerics.neighbour_skin * kernel_.support());
-  search_.rebuild(p_);
-  after_rebuild();
+  rebuild_neighbours();
   place_walls(0);
   place_bodies();
   evaluate();
@@ -112,11 +111,11 @@ void Simulation::place_walls(double t) {
 void Simulation::refresh_neighbours() {
   Stopwatch s(times_.search);
   if (!search_.needs_rebuild(p_)) return;
-  search_.rebuild(p_);
-  after_rebuild();
+  rebuild_neighbours();
 }
 
-void Simulation::after_rebuild() {
+void Simulation::rebuild_neighbours() {
+  search_.rebuild(p_);
   const std::size_t n = p_.size();
   fluid_weight_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -304,8 +303,7 @@ void Simulation::load_state(std::istream& in) {
   // particle's t = 0 acceleration for the rest of the run.
   for (auto* v : {&p_.p, &p_.vol, &p_.ax, &p_.az, &p_.drho, &p_.du, &p_.dw}) v->assign(n, 0);
   scratch_a_.resize(n), scratch_b_.resize(n), scratch_c_.resize(n), pressure_term_.resize(n);
-  search_.rebuild(p_);
-  after_rebuild();
+  rebuild_neighbours();
   place_walls(time_);
   place_bodies();
   // Under Verlet the uninterrupted run took these rates with the velocities

@@ -83,6 +83,36 @@ nlohmann::json owc_vorticity_figures(const nlohmann::json& in, const SeriesMap& 
   return out;
 }
 
+namespace {
+
+// q / sqrt(g H^3) and Table 4.1's prediction at Rc / H.
+nlohmann::json rate_against_table_4_1(double q, double H, const nlohmann::json& in) {
+  const double g = in.at("g"), rc = in.at("crest_freeboard");
+  const double alpha = in.at("alpha_degrees").get<double>() * std::numbers::pi / 180;
+  const double cot = 1 / std::tan(alpha), relative = rc / H;
+  const double dimensionless = q / std::sqrt(g * H * H * H);
+  nlohmann::json out = {{"dimensionless_rate", value(dimensionless)}, {"cot_alpha", cot}, {"relative_freeboard", relative}};
+  if (auto pred = predicted_overtopping(cot, relative)) {
+    out["predicted_dimensionless_rate"] = pred->dimensionless_rate;
+    out["predicted_by"] = "Table 4.1, Eq. " + pred->equation;
+    out["ratio_to_prediction"] = value(dimensionless / pred->dimensionless_rate);
+  } else {
+    out["predicted_dimensionless_rate"] = nullptr;
+    out["predicted_by"] = "outside Table 4.1 (cot alpha in [0, 2.75], Rc/H in [0, 2])";
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json overtopping_at_wave_height(const nlohmann::json& figures, double H) {
+  const auto& q = figures.at("mean_rate_m2_per_s");
+  auto out = rate_against_table_4_1(q.is_number() ? q.get<double>() : std::numeric_limits<double>::quiet_NaN(), H,
+                                    figures.at("inputs"));
+  out["wave_height_m"] = H;
+  return out;
+}
+
 nlohmann::json overtopping_figures(const nlohmann::json& in, const SeriesMap& s, AnalysisWindow window) {
   const auto& t = series_of(s, "time");
   const auto& volume = series_of(s, "volume");
@@ -100,26 +130,13 @@ nlohmann::json overtopping_figures(const nlohmann::json& in, const SeriesMap& s,
     duration = t[last] - t[first];
     q = (volume[last] - volume[first]) / duration;
   }
-  const double H = in.at("wave_height"), g = in.at("g"), rc = in.at("crest_freeboard");
-  const double alpha = in.at("alpha_degrees").get<double>() * std::numbers::pi / 180;
-  const double cot = 1 / std::tan(alpha), relative = rc / H;
-  const double dimensionless = q / std::sqrt(g * H * H * H);
+  const double H = in.at("wave_height");
   nlohmann::json out = {{"inputs", in},
                         {"window", window_to_json(window)},
                         {"analysed_seconds", duration},
                         {"mean_rate_m2_per_s", value(q)},
-                        {"dimensionless_rate", value(dimensionless)},
-                        {"cot_alpha", cot},
-                        {"relative_freeboard", relative},
                         {"final_volume_m2", volume.empty() ? nlohmann::json(nullptr) : value(volume.back())}};
-  if (auto pred = predicted_overtopping(cot, relative)) {
-    out["predicted_dimensionless_rate"] = pred->dimensionless_rate;
-    out["predicted_by"] = "Table 4.1, Eq. " + pred->equation;
-    out["ratio_to_prediction"] = value(dimensionless / pred->dimensionless_rate);
-  } else {
-    out["predicted_dimensionless_rate"] = nullptr;
-    out["predicted_by"] = "outside Table 4.1 (cot alpha in [0, 2.75], Rc/H in [0, 2])";
-  }
+  out.update(rate_against_table_4_1(q, H, in));
   return out;
 }
 

@@ -85,7 +85,7 @@ class Simulation final : public SimulationView {
   void build_particles();
   void place_walls(double t);
   void refresh_neighbours();  // rebuilds the lists when they may miss a pair
-  void after_rebuild();  // per-particle weights and the thread partitions follow the new order
+  void rebuild_neighbours();  // sorts by cell; the weights and thread partitions follow the new order
   void evaluate();            // rates at the current state
   void equation_of_state_pass();
   void volume_pass();

@@ -34,6 +34,11 @@ nlohmann::json owc_chamber_figures(const nlohmann::json& inputs, const SeriesMap
 nlohmann::json owc_vorticity_figures(const nlohmann::json& inputs, const SeriesMap& series, AnalysisWindow window);
 // Mean overtopping rate q, q / sqrt(g H^3) and Table 4.1's prediction.
 nlohmann::json overtopping_figures(const nlohmann::json& inputs, const SeriesMap& series, AnalysisWindow window);
+// The same rate against Table 4.1 with another wave height H (m) in
+// q / sqrt(g H^3) and Rc / H: the formulas take the incident wave at the
+// toe, which a flume's SPH wave need not match to its target. `figures` is
+// overtopping_figures' result.
+nlohmann::json overtopping_at_wave_height(const nlohmann::json& figures, double H);
 
 // {"owc_chamber": {...}, "owc_vorticity": {...}} or {"overtopping": {...}}
 // for the device monitors found in results_dir (results.h5 and
