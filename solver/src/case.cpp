@@ -65,6 +65,8 @@ void read_numerics(FieldReader& r, Numerics& n) {
   n.lost_particle_limit = r.number("lost_particle_limit", 0.005, 0.0, 0.5);
   n.neighbour_skin = r.number("neighbour_skin", 0.15, 0.0, 1.0);
   n.delta_sph = r.number("delta_sph", 0.0, 0.0, 1.0);
+  if (r.has("density_relaxation_time"))
+    n.density_relaxation_time = r.number("density_relaxation_time", 0.0, 0.0, 1e4);
   n.artificial_viscosity = r.number("artificial_viscosity", 0.0, 0.0, 1.0);
   n.vfs_symmetric = r.boolean("vfs_symmetric", false);
   n.pair_precision = r.string("pair_precision", "double", {"double", "float"});

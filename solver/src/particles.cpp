@@ -6,7 +6,7 @@ namespace {
 template <class F>
 void for_each_array(ParticleSet& s, F&& f) {
   for (auto* v : {&s.x, &s.z, &s.u, &s.w, &s.rho, &s.p, &s.vol, &s.ax, &s.az, &s.drho, &s.b11, &s.b12, &s.b21,
-                  &s.b22, &s.du, &s.dw, &s.x0, &s.z0, &s.x_n, &s.z_n, &s.u_n, &s.w_n, &s.rho_n})
+                  &s.b22, &s.du, &s.dw, &s.x0, &s.z0, &s.kernel_mass, &s.x_n, &s.z_n, &s.u_n, &s.w_n, &s.rho_n})
     f(*v);
 }
 }  // namespace
@@ -59,7 +59,7 @@ std::size_t ParticleSet::count(ParticleKind k) const {
 }
 
 std::size_t ParticleSet::bytes_per_particle() const {
-  return 23 * sizeof(real) + sizeof(std::uint16_t) + 2 * sizeof(std::uint8_t) + 2 * sizeof(std::int32_t);
+  return 24 * sizeof(real) + sizeof(std::uint16_t) + 2 * sizeof(std::uint8_t) + 2 * sizeof(std::int32_t);
 }
 
 }  // namespace wecopt

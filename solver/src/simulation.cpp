@@ -51,6 +51,7 @@ Simulation::Simulation(const Case& c)
   place_walls(0);
   place_bodies();
   evaluate();
+  if (relaxes_density()) start_density_relaxation();
 }
 
 void Simulation::build_particles() {
@@ -274,6 +275,7 @@ void Simulation::save_state(std::ostream& out) const {
     if (wall.motion) wall.motion->save(out);
   if (verlet()) put_vec(out, p_.u_n), put_vec(out, p_.w_n);
   if (wall_guard_.active()) put(out, wall_reflections_);
+  if (relaxes_density()) put_vec(out, p_.kernel_mass);
   put(out, apd_shifts_capped_);
 }
 
@@ -291,9 +293,10 @@ void Simulation::load_state(std::istream& in) {
     if (wall.motion) wall.motion->load(in);
   if (verlet()) get_vec(in, p_.u_n), get_vec(in, p_.w_n);  // the half-step velocities
   if (wall_guard_.active()) get(in, wall_reflections_);
+  if (relaxes_density()) get_vec(in, p_.kernel_mass);
   get(in, apd_shifts_capped_);
   const std::size_t n = p_.x.size();
-  if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)))
+  if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)) || (relaxes_density() && p_.kernel_mass.size() != n))
     throw std::runtime_error("checkpoint is truncated");
   p_.resize(n);
   // The derived arrays still hold the constructor's values in the

@@ -144,6 +144,10 @@ void Simulation::after_update() {
     Stopwatch s(times_.filter);
     density_filter_pass();
   }
+  if (relaxes_density()) {
+    Stopwatch s(times_.filter);
+    relax_density_toward_kernel_sum();
+  }
   { Stopwatch s(times_.surface); surface_pass(); }
   {
     Stopwatch s(times_.checks);

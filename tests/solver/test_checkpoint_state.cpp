@@ -52,3 +52,23 @@ TEST(CheckpointState, ARestoredSimulationGoesOnAsTheUninterruptedOne) {
   std::printf("six steps on: positions %.3g / %.3g m apart\n", x, z);
   EXPECT_LT(std::max(x, z), 1e-12);
 }
+
+// numerics.density_relaxation_time keeps each particle's rho V at t = 0:
+// a restart that lost it would relax toward the restored particles' new
+// neighbours' values instead. Same case and bands, with the relaxation on.
+TEST(CheckpointState, ARestoredSimulationKeepsEachParticlesKernelMass) {
+  const Case c = parse_case(dam_break_onto_beach({{"density_relaxation_time", 0.05}}, 1.0));
+  Simulation uninterrupted(c);
+  for (int s = 0; s < 200; ++s) uninterrupted.advance();
+  std::stringstream checkpoint;
+  uninterrupted.save_state(checkpoint);
+  Simulation restored(c);
+  restored.load_state(checkpoint);
+  const auto &a = uninterrupted.particles(), &b = restored.particles();
+  EXPECT_EQ(largest_difference(a, b, &ParticleSet::kernel_mass), 0);
+  for (int s = 0; s < 6; ++s) uninterrupted.advance(), restored.advance();
+  const double rho = largest_difference(a, b, &ParticleSet::rho), z = largest_difference(a, b, &ParticleSet::z);
+  std::printf("six steps on, relaxing: densities %.3g kg/m^3, heights %.3g m apart\n", rho, z);
+  EXPECT_LT(rho, 1e-8);
+  EXPECT_LT(z, 1e-12);
+}

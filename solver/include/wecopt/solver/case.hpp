@@ -89,6 +89,9 @@ struct Numerics {
   double lost_particle_limit = 0.005;  // fraction of the fluid that may leave the domain (at least 10 particles)
   double neighbour_skin = 0.15;     // Verlet skin as a fraction of the support 3h
   double delta_sph = 0;             // density diffusion coefficient; 0: off (the thesis)
+  // s; where the kernel is complete the density relaxes toward rho V at t = 0
+  // over the kernel-sum volume on this time scale (density_relaxation.cpp); 0: off (the thesis).
+  double density_relaxation_time = 0;
   double artificial_viscosity = 0;  // Monaghan alpha; 0: off (the thesis)
   bool vfs_symmetric = false;       // momentum-conserving VFS; false: (2.12) as printed
   // Arithmetic of the pair sweeps: "double", or "float" (r_ij from the

@@ -29,6 +29,7 @@ struct ParticleSet {
   std::vector<std::int32_t> group;  // wall index, body index, or -1 for fluid
   std::vector<std::int32_t> id;     // stable over sorting
   std::vector<real> x0, z0;         // position at t = 0 (moving walls follow it)
+  std::vector<real> kernel_mass;    // rho V at t = 0, fluid (numerics.density_relaxation_time)
   // Predictor-corrector start-of-step copies.
   std::vector<real> x_n, z_n, u_n, w_n, rho_n;
 

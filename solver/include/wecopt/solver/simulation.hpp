@@ -103,6 +103,12 @@ class Simulation final : public SimulationView {
   void build_bodies();     // body_coupling.cpp
   real viscous_coefficient() const;
   void density_filter_pass();
+  // density_relaxation.cpp
+  real lattice_kernel_sum() const;
+  bool kernel_is_complete(std::size_t i) const;
+  void start_density_relaxation();
+  void relax_density_toward_kernel_sum();
+  bool relaxes_density() const { return case_.numerics.density_relaxation_time > 0; }
   void surface_pass();
   void symmetric_vfs(const std::vector<real>& kernel_sum);
   void keep_tangential_shift_near_surface(std::vector<real>& sx, std::vector<real>& sz);
