@@ -32,16 +32,22 @@ double largest_difference(const ParticleSet& a, const ParticleSet& b, const std:
     largest = std::max(largest, std::abs((a.*field)[i] - (b.*field)[at.at(a.id[i])]));
   return largest;
 }
+// The case run 200 steps, and a second simulation restored from its
+// checkpoint there.
+struct InterruptedRun {
+  Simulation uninterrupted, restored;
+  explicit InterruptedRun(const Case& c) : uninterrupted(c), restored(c) {
+    for (int s = 0; s < 200; ++s) uninterrupted.advance();
+    std::stringstream checkpoint;
+    uninterrupted.save_state(checkpoint);
+    restored.load_state(checkpoint);
+  }
+};
 }  // namespace
 
 TEST(CheckpointState, ARestoredSimulationGoesOnAsTheUninterruptedOne) {
-  const Case c = parse_case(dam_break_onto_beach({}, 1.0));
-  Simulation uninterrupted(c);
-  for (int s = 0; s < 200; ++s) uninterrupted.advance();
-  std::stringstream checkpoint;
-  uninterrupted.save_state(checkpoint);
-  Simulation restored(c);
-  restored.load_state(checkpoint);
+  InterruptedRun run(parse_case(dam_break_onto_beach({}, 1.0)));
+  auto &uninterrupted = run.uninterrupted, &restored = run.restored;
   const auto &a = uninterrupted.particles(), &b = restored.particles();
   const double pressure = largest_difference(a, b, &ParticleSet::p), az = largest_difference(a, b, &ParticleSet::az);
   std::printf("right after the load: pressure %.3g Pa, vertical acceleration %.3g m/s^2 apart\n", pressure, az);
@@ -57,13 +63,8 @@ TEST(CheckpointState, ARestoredSimulationGoesOnAsTheUninterruptedOne) {
 // a restart that lost it would relax toward the restored particles' new
 // neighbours' values instead. Same case and bands, with the relaxation on.
 TEST(CheckpointState, ARestoredSimulationKeepsEachParticlesKernelMass) {
-  const Case c = parse_case(dam_break_onto_beach({{"density_relaxation_time", 0.05}}, 1.0));
-  Simulation uninterrupted(c);
-  for (int s = 0; s < 200; ++s) uninterrupted.advance();
-  std::stringstream checkpoint;
-  uninterrupted.save_state(checkpoint);
-  Simulation restored(c);
-  restored.load_state(checkpoint);
+  InterruptedRun run(parse_case(dam_break_onto_beach({{"density_relaxation_time", 0.05}}, 1.0)));
+  auto &uninterrupted = run.uninterrupted, &restored = run.restored;
   const auto &a = uninterrupted.particles(), &b = restored.particles();
   EXPECT_EQ(largest_difference(a, b, &ParticleSet::kernel_mass), 0);
   for (int s = 0; s < 6; ++s) uninterrupted.advance(), restored.advance();
