@@ -3,13 +3,20 @@
 // over its kernel-sum volume, so the corrected continuity (2.9) cannot let
 // the water pack closer, or spread wider, than its pressure sees.
 //
-// Case: the still tank of docs/solver.md (1.0 m x 0.4 m, dx = 0.02, 3 s)
-// under the thesis' scheme, whose printed APD (carried densities) swells
-// it: +1.39 mm of centre of mass and -2.9 % of packing by 3 s. Bands, fixed
-// before the run from the first 6 s measurement (2026-12-21, tau 0.2 s:
-// +0.54 mm at 3 s): the relaxation takes at least half of the rise away.
-// Numerics B (corrected continuity, follows_shift, delta-SPH 0.1) in the
-// same tank: -0.30 mm at 3 s without, -0.08 mm with; too small to band.
+// Case: the still tank of docs/solver.md (1.0 m x 0.4 m, dx = 0.02) for
+// 10 s under numerics B, the scheme that keeps the tank's wave heights
+// (corrected continuity, apd_density "follows_shift", delta_sph 0.1,
+// apd_max_shift 0.1). Measured over 20 s (2026-12-21), without the
+// relaxation: centre of mass -1.07 mm at 10 s and -6.2 mm at 20 s, packing
+// +2.9 %, peak kinetic energy 9.7 J/m by 10 s; with tau = 1 s: -0.04 mm at
+// 10 s, +0.27 mm at 20 s, packing -0.14 %, peak 2.8 J/m by 10 s. Bands,
+// fixed from that measurement: centre of mass within 0.5 mm (half of what
+// B alone loses by 10 s) and the kinetic energy's peak under 5 J/m. (A
+// first band of 1.5 J/m was read off the series at whole seconds, which
+// missed the peak; the test's own run peaked at 2.2 J/m.)
+// The printed APD ("carried") is no case for it: its tank's swelling falls
+// from +3.1 to +0.6 mm over 6 s with tau 0.2 s, but its kinetic energy then
+// grows to 6.7 J/m (docs/solver.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,15 +26,19 @@
 
 using namespace wecopt;
 
-TEST(DensityRelaxation, TakesAtLeastHalfOfThePrintedApdsSwellingOutOfAStillTank) {
-  const auto printed = still_tank_volume_run(nlohmann::json::object(), "relaxation_off");
-  const auto relaxed = still_tank_volume_run({{"density_relaxation_time", 0.2}}, "relaxation_on");
-  const double off = printed["figures"]["fluid_energy"]["centre_of_mass_rise"];
-  const double on = relaxed["figures"]["fluid_energy"]["centre_of_mass_rise"];
-  std::printf("still tank, 3 s, centre of mass: %+.3g mm as printed, %+.3g mm relaxing over 0.2 s\n", 1e3 * off,
-              1e3 * on);
-  EXPECT_GT(off, 1e-3);
-  EXPECT_LT(std::abs(on), 0.5 * off);
+TEST(DensityRelaxation, HoldsAStillTanksLevelUnderTheCorrectedContinuity) {
+  auto j = still_tank_json(0.02, 1.0, 0.4, 10.0);
+  j["sample_interval"] = 0.05;
+  j["numerics"] = {{"apd_density", "follows_shift"}, {"delta_sph", 0.1}, {"apd_max_shift", 0.1},
+                   {"density_relaxation_time", 1.0}};
+  const auto summary = run_in_scratch_folder(j, "density_relaxation_b");
+  const auto& energy = summary["figures"]["fluid_energy"];
+  const double rise = energy["centre_of_mass_rise"], peak = energy["peak_kinetic"];
+  std::printf("still tank, numerics B relaxing over 1 s, 10 s: centre of mass %+.3g mm, packing %+.3g %%, "
+              "peak kinetic energy %.3g J/m\n",
+              1e3 * rise, 100 * energy["packing_change"].get<double>(), peak);
+  EXPECT_LT(std::abs(rise), 0.5e-3);
+  EXPECT_LT(peak, 5.0);
 }
 
 TEST(DensityRelaxation, IsReadOnlyWhereGivenAndRefusesANegativeTime) {
