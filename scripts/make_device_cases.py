@@ -14,7 +14,10 @@ lambda and the c0 rule.
   alpha = 30, 45, 60 degrees, at d/60, 40 s, window from 15 s, under the
   wave tank's numerics B (docs/validation.md): the thesis' scheme lets
   this deep flume's bed leak by 8 s, and the plain continuity of
-  numerics A costs its wave a third of its height. Two gauges at
+  numerics A costs its wave a third of its height; B's water packs (+9 %
+  in 37 s), so the interior density relaxes toward the kernel sum over
+  1 s (numerics.density_relaxation_time; docs/solver.md, "Numerics B's
+  drift, and the density relaxation"). Two gauges at
   x = 3.0 and 3.25 m (a quarter wavelength apart) give the incident
   height at the toe by Goda-Suzuki; one at the toe (4.9 m). The water
   that falls 0.54 m from the crest into the reservoir hits its floor at
@@ -61,7 +64,8 @@ def overtopping_case(alpha, per_depth=60):
     gauges.append({"name": "gauge_toe", "kind": "elevation", "x": 4.9})
     return {"name": "overtopping_%ddeg_d%d" % (alpha, per_depth), "dx": dx, "end_time": 40.0,
             "output_interval": 1.0, "sample_interval": 0.02, "device": device, "waves": waves_section(H, T, dx),
-            "numerics": dict(NUMERICS_B, lost_particle_limit=0.02), "gauges": gauges}
+            "numerics": dict(NUMERICS_B, density_relaxation_time=1.0, lost_particle_limit=0.02),
+            "gauges": gauges}
 
 
 def all_cases():
