@@ -27,16 +27,17 @@
 
 namespace wecopt {
 
+namespace {
 // sum_j W(|r_j|) over the square lattice of spacing dx, self included: the
 // kernel sum of a particle inside undisturbed water.
-real Simulation::lattice_kernel_sum() const {
-  const real dx = case_.dx, support = kernel_.support();
-  const int reach = static_cast<int>(std::ceil(support / dx));
+real lattice_kernel_sum(const KernelQuintic& kernel, real dx) {
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx));
   real sum = 0;
   for (int a = -reach; a <= reach; ++a)
-    for (int b = -reach; b <= reach; ++b) sum += kernel_.value(dx * std::sqrt(real(a * a + b * b)));
+    for (int b = -reach; b <= reach; ++b) sum += kernel.value(dx * std::sqrt(real(a * a + b * b)));
   return sum;
 }
+}  // namespace
 
 // True where no free-surface fluid particle is within i's support, and i is
 // not one itself.
@@ -60,30 +61,22 @@ bool Simulation::kernel_is_complete(std::size_t i) const {
 // density and spacing will have there.
 void Simulation::start_density_relaxation() {
   const std::size_t n = p_.size();
-  const real lattice_volume = 1 / lattice_kernel_sum();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != ParticleKind::fluid) {
-      p_.kernel_mass[i] = 0;
-      continue;
-    }
-    p_.kernel_mass[i] = p_.rho[i] * (kernel_is_complete(i) ? p_.vol[i] : lattice_volume);
-  }
-}
-
-void Simulation::relax_density_toward_kernel_sum() {
-  const std::size_t n = p_.size();
-  const real rate = std::min<real>(1, dt_ / case_.numerics.density_relaxation_time);
-  auto& target = scratch_c_;
-#pragma omp parallel
-  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
-    target[i] = p_.rho[i];
-    if (p_.kind[i] != ParticleKind::fluid || !kernel_is_complete(i)) continue;
-    target[i] = p_.kernel_mass[i] / p_.vol[i];
-  }
+  const real lattice_volume = 1 / lattice_kernel_sum(kernel_, case_.dx);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (p_.kind[i] == ParticleKind::fluid) p_.rho[i] += rate * (target[i] - p_.rho[i]);
+    p_.kernel_mass[i] =
+        p_.kind[i] == ParticleKind::fluid ? p_.rho[i] * (kernel_is_complete(i) ? p_.vol[i] : lattice_volume) : 0;
+}
+
+// In place: the target of i reads only i's own density, and its
+// neighbours' positions and surface flags, which no step here changes.
+void Simulation::relax_density_toward_kernel_sum() {
+  const real rate = std::min<real>(1, dt_ / case_.numerics.density_relaxation_time);
+#pragma omp parallel
+  for (auto [i, end] = fluid_work_.this_thread(); i < end; ++i) {
+    if (p_.kind[i] != ParticleKind::fluid || !kernel_is_complete(i)) continue;
+    p_.rho[i] += rate * (p_.kernel_mass[i] / p_.vol[i] - p_.rho[i]);
+  }
 }
 
 }  // namespace wecopt

@@ -296,7 +296,9 @@ void Simulation::load_state(std::istream& in) {
   if (relaxes_density()) get_vec(in, p_.kernel_mass);
   get(in, apd_shifts_capped_);
   const std::size_t n = p_.x.size();
-  if (!in || (verlet() && (p_.u_n.size() != n || p_.w_n.size() != n)) || (relaxes_density() && p_.kernel_mass.size() != n))
+  const bool half_steps_whole = !verlet() || (p_.u_n.size() == n && p_.w_n.size() == n);
+  const bool kernel_mass_whole = !relaxes_density() || p_.kernel_mass.size() == n;
+  if (!in || !half_steps_whole || !kernel_mass_whole)
     throw std::runtime_error("checkpoint is truncated");
   p_.resize(n);
   // The derived arrays still hold the constructor's values in the

@@ -104,7 +104,6 @@ class Simulation final : public SimulationView {
   real viscous_coefficient() const;
   void density_filter_pass();
   // density_relaxation.cpp
-  real lattice_kernel_sum() const;
   bool kernel_is_complete(std::size_t i) const;
   void start_density_relaxation();
   void relax_density_toward_kernel_sum();
