@@ -84,14 +84,18 @@ TABLE_6_6 = [(1.300, 0.060), (1.200, 0.060), (1.100, 0.057), (1.000, 0.044), (0.
              (0.850, 0.033), (0.800, 0.029), (0.700, 0.029), (0.600, 0.017)]
 
 
-# The RAO runs of docs/validation.md (session 12): at c0 = 25 c_g the short
-# waves of Table 6.6 give c0 = 3.9-6 sqrt(g d) in 0.9 m of water, where the
-# thesis' scheme lets the bottom rows through the bed within seconds
-# (docs/solver.md, "The second leak"); delta-SPH with the plain gradient at
-# solids held every wall in that regime. dx = 0.0125 fits the box (8 x 24
-# particles) and the water (72 rows) and costs half of dx = 0.010.
-RAO_NUMERICS = {"delta_sph": 0.1, "continuity_gradient": "plain_at_solids",
-                "wall_guard": "reflect", "apd_max_shift": 0.1}
+# The RAO runs of docs/validation.md. At c0 = 25 c_g the short waves of
+# Table 6.6 give c0 = 3.9-6 sqrt(g d) in 0.9 m of water, where the thesis'
+# scheme lets the bottom rows through the bed within seconds (docs/solver.md,
+# "The second leak"). Session 13's delta-SPH with the plain gradient at
+# solids held the bed but the water sank 2 cm and leaked past the flap; the
+# numerics of the d/60 overtopping flumes (the corrected continuity, the
+# density following APD's shift, delta-SPH 0.1, the shift capped, the
+# interior density relaxed toward the kernel sum over 1 s) held level and
+# flap in session 19. dx = 0.0125 fits the box (8 x 24 particles) and the
+# water (72 rows) and costs half of dx = 0.010.
+RAO_NUMERICS = {"apd_density": "follows_shift", "delta_sph": 0.1, "apd_max_shift": 0.1,
+                "density_relaxation_time": 1.0, "lost_particle_limit": 0.02}
 
 
 def roll_in_waves(case, T, H, dx=0.010, numerics=None, suffix=""):
