@@ -21,4 +21,9 @@ struct OptionWalk {
 // whose value is missing.
 bool walk_options(int argc, char** argv, const std::set<std::string>& allowed, const OptionWalk& walk);
 
+// An option's value as an integer or a finite number in [lo, hi]; throws
+// CommandError naming the option, the range and what was given.
+int integer_value(const std::string& option, const std::string& text, int lo, int hi);
+double number_value(const std::string& option, const std::string& text, double lo, double hi);
+
 }  // namespace wecopt::cli

@@ -5,19 +5,6 @@
 #include "wecopt/server/options.hpp"
 
 namespace wecopt::cli {
-namespace {
-
-int positive_int(const std::string& option, const std::string& v, int hi) {
-  try {
-    std::size_t used = 0;
-    const int n = std::stoi(v, &used);
-    if (used == v.size() && n >= 1 && n <= hi) return n;
-  } catch (const std::exception&) {
-  }
-  throw CommandError(option + " must be an integer in [1, " + std::to_string(hi) + "] (got \"" + v + "\")");
-}
-
-}  // namespace
 
 StudyOptions parse_study_options(int argc, char** argv, const std::set<std::string>& allowed) {
   StudyOptions o;
@@ -40,8 +27,8 @@ StudyOptions parse_study_options(int argc, char** argv, const std::set<std::stri
     else if (a == "--token") o.source.token = v;
     else if (a == "--db") o.source.db_path = v;
     else if (a == "--data") o.data_dir = v;
-    else if (a == "--workers") o.workers = positive_int(a, v, 256);
-    else if (a == "--threads-per-case") o.threads_per_case = positive_int(a, v, 256);
+    else if (a == "--workers") o.workers = integer_value(a, v, 1, 256);
+    else if (a == "--threads-per-case") o.threads_per_case = integer_value(a, v, 1, 256);
     else if (a == "--key") o.idempotency_key = v;
     else if (a == "--out") o.out = v;
     else if (a == "--accept-solver") {

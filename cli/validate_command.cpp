@@ -1,5 +1,6 @@
 // wecopt validate [--tier quick|full] [--scheme NAME] [--only ROW[,ROW]] [--db FILE]
-//                 [--out DIR] [--threads N] [--catalogue FILE]
+//                 [--out DIR] [--threads N] [--catalogue FILE] [--seeds N [--perturbation A]]
+//                 [--numerics KEY=VALUE ...] [--baseline REPORT.json]
 //
 // Runs the validation catalogue (studies/validation/catalogue.json) as a
 // list study through the same store and worker pool as `wecopt run`: each
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "option_walk.hpp"
 #include "study_progress.hpp"
 #include "validate/catalogue.hpp"
 #include "validate/report.hpp"
@@ -44,6 +46,7 @@ void on_stop_signal(int) { stop_requested = true; }
 const char* validate_usage =
     "usage: wecopt validate [--tier quick|full] [--scheme NAME] [--only ROW[,ROW]] [--db FILE]\n"
     "                       [--data DIR] [--out DIR] [--threads N] [--catalogue FILE]\n"
+    "                       [--seeds N [--perturbation A]] [--numerics KEY=VALUE ...]\n"
     "                       [--baseline REPORT.json] [--accept-solver VERSION ...]\n\n"
     "Runs the validation catalogue: each row's cases (still tank, floating box, Table 3.1,\n"
     "section 6.2.1, JONSWAP, OWC, overtopping, point absorber, roll decay) at the tier's\n"
@@ -60,8 +63,15 @@ const char* validate_usage =
     "  --out DIR        the report's folder (default validation-TIER-SCHEME)\n"
     "  --threads N      cases run at once, one thread each (default: all cores)\n"
     "  --catalogue FILE the catalogue (default studies/validation/catalogue.json of the source)\n"
+    "  --seeds N        each case N times: seed 0 as written, seeds 1..N-1 with an\n"
+    "                   initial_perturbation of A dx (--perturbation, default 1e-6); each\n"
+    "                   figure is the seeds' mean +- their standard deviation, judged on the mean\n"
+    "  --numerics K=V   sets numerics.K to V (JSON, or a bare word) in every case, over the\n"
+    "                   scheme's (repeatable; e.g. pair_precision=float): to measure an option\n"
     "  --baseline FILE  an earlier report.json (e.g. the default scheme's): each case's cost\n"
-    "                   is also given as a multiple of that report's\n"
+    "                   is also given as a multiple of that report's, and each figure beside\n"
+    "                   that report's, the difference beyond or within the two ensembles' spread\n"
+    "                   (twice the standard error of the difference of their means)\n"
     "  --accept-solver V finished cases of solver version V answer this run too (repeatable):\n"
     "                   for a solver change that moves no figure (a refactor proven bit-identical),\n"
     "                   so hours of full-tier runs are not spent again\n\n"
@@ -73,7 +83,9 @@ struct ValidateOptions {
   std::string scheme, db, data, out, baseline, catalogue = WECOPT_VALIDATION_CATALOGUE;
   std::set<std::string> only;
   std::vector<std::string> accepted_solver_versions;
-  int threads = 0;
+  json numerics = json::object();
+  int threads = 0, seeds = 1;
+  double perturbation = 1e-6;
   bool help = false;
 };
 
@@ -95,32 +107,56 @@ ValidateOptions parse_options(int argc, char** argv) {
     else if (a == "--catalogue") o.catalogue = v;
     else if (a == "--baseline") o.baseline = v;
     else if (a == "--accept-solver") o.accepted_solver_versions.push_back(v);
+    else if (a == "--seeds") o.seeds = integer_value(a, v, 1, 64);
+    else if (a == "--perturbation") o.perturbation = number_value(a, v, 1e-12, 0.01);
+    else if (a == "--numerics") {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("--numerics needs KEY=VALUE, e.g. pair_precision=float (got \"" + v + "\")");
+      const std::string key = v.substr(0, eq), value = v.substr(eq + 1);
+      if (key == "scheme") throw std::invalid_argument("--numerics: the scheme is --scheme's");
+      o.numerics[key] = json::accept(value) ? json::parse(value) : json(value);
+    }
     else if (a == "--only") {
       std::stringstream s(v);
       for (std::string row; std::getline(s, row, ',');)
         if (!row.empty()) o.only.insert(row);
     } else if (a == "--threads") {
-      std::size_t used = 0;
-      o.threads = std::stoi(v, &used);
-      if (used != v.size() || o.threads < 1 || o.threads > 256)
-        throw std::invalid_argument("--threads must be an integer in [1, 256] (got \"" + v + "\")");
+      o.threads = integer_value(a, v, 1, 256);
     } else {
       throw std::invalid_argument("unknown option " + a +
                                   " (allowed: --tier, --scheme, --only, --db, --data, --out, --threads, --catalogue, --baseline, "
-                                  "--accept-solver)");
+                                  "--accept-solver, --seeds, --perturbation, --numerics)");
     }
   }
-  if (o.out.empty()) o.out = std::string("validation-") + to_string(o.tier) + "-" + (o.scheme.empty() ? "default" : o.scheme);
+  if (o.out.empty()) {
+    o.out = std::string("validation-") + to_string(o.tier) + "-" + (o.scheme.empty() ? "default" : o.scheme);
+    for (const auto& [key, value] : o.numerics.items()) o.out += "-" + key + "-" + (value.is_string() ? value.get<std::string>() : value.dump());
+    if (o.seeds > 1) o.out += "-seeds" + std::to_string(o.seeds);
+  }
   if (o.db.empty()) o.db = (fs::path(o.out) / "validation.db").string();
   if (o.data.empty()) o.data = (fs::path(o.out) / "data").string();
   return o;
 }
 
-// One case per variant of each chosen row in the tier; the row and variant of each case by its name.
+// One case per variant of each chosen row in the tier and per seed; the
+// row, variant and seed of each case by its name.
 struct PlannedCase {
   const Row* row;
   const Variant* variant;
+  int seed = 0;
 };
+
+// Seed 0 is the catalogue's case as written, so a run without --seeds and
+// seed 0 of an ensemble are one case in the store.
+json seeded_case(json c, const ValidateOptions& o, int seed) {
+  for (const auto& [key, value] : o.numerics.items()) c["numerics"][key] = value;
+  if (seed > 0) {
+    c["name"] = c["name"].get<std::string>() + ".seed" + std::to_string(seed);
+    c["initial_perturbation"] = {{"amplitude", o.perturbation}, {"seed", seed}};
+  }
+  return c;
+}
 
 json study_body(const Catalogue& catalogue, const ValidateOptions& o, std::map<std::string, PlannedCase>& planned) {
   json cases = json::array();
@@ -128,8 +164,11 @@ json study_body(const Catalogue& catalogue, const ValidateOptions& o, std::map<s
     if (!o.only.empty() && !o.only.count(row.name)) continue;
     for (const Variant& v : row.variants) {
       if (!v.tiers.count(o.tier)) continue;
-      cases.push_back({{"case", build_case(row, v, o.tier, o.scheme)}});
-      planned[case_name(row, v, o.tier)] = {&row, &v};
+      for (int seed = 0; seed < o.seeds; ++seed) {
+        json c = seeded_case(build_case(row, v, o.tier, o.scheme), o, seed);
+        planned[c["name"].get<std::string>()] = {&row, &v, seed};
+        cases.push_back({{"case", std::move(c)}});
+      }
     }
   }
   if (cases.empty()) throw std::invalid_argument(std::string("no row of the catalogue runs in the ") + to_string(o.tier) + " tier" +
@@ -252,26 +291,34 @@ int validate_main(int argc, char** argv) {
     }
 
     std::map<std::string, std::unique_ptr<RunFiles>> files;
-    std::map<const Row*, RunsByVariant> runs_of_row;
+    std::map<const Row*, std::vector<RunsByVariant>> runs_of_row;
     for (const auto& c : store.list_cases(id, {}).cases) {
       auto plan = planned.find(c.name);
       if (plan == planned.end()) continue;
       auto& f = files[c.name] = std::make_unique<RunFiles>(case_run(store, c, data_dir, plan->second, started_unix));
-      runs_of_row[plan->second.row][plan->second.variant->name] = f.get();
+      auto& seeds = runs_of_row[plan->second.row];
+      seeds.resize(o.seeds);
+      seeds[plan->second.seed][plan->second.variant->name] = f.get();
     }
     Report report;
     report.tier = to_string(o.tier);
     report.scheme = o.scheme.empty() ? "default" : o.scheme;
     report.solver_version = solver_version();
     report.catalogue = o.catalogue;
+    report.numerics = o.numerics;
+    report.seeds = o.seeds;
+    report.perturbation = o.seeds > 1 ? o.perturbation : 0;
+    report.baseline = o.baseline;
     for (const Row& row : catalogue.rows) {
       if (!o.only.empty() && !o.only.count(row.name)) continue;
-      RowResult result = evaluate_row(row, o.tier, runs_of_row[&row]);
+      auto& seeds = runs_of_row[&row];
+      seeds.resize(o.seeds);
+      RowResult result = evaluate_row(row, o.tier, seeds);
       if (row.runs_in(o.tier))
         for (std::size_t k = 0; k < row.plots.size(); ++k) {
           const std::string file = row.name + (row.plots.size() > 1 ? "_" + std::to_string(k + 1) : "") + ".svg";
           try {
-            write_file(out / file, chart_svg(row_plot(for_tier(row.plots[k], o.tier), row.variants.front().name, runs_of_row[&row])));
+            write_file(out / file, chart_svg(row_plot(for_tier(row.plots[k], o.tier), row.variants.front().name, seeds.front())));
             result.figures.push_back(file);
           } catch (const FigureError& e) {
             std::fprintf(stderr, "wecopt validate: %s: no figure %s: %s\n", row.name.c_str(), file.c_str(), e.what());
@@ -282,7 +329,7 @@ int validate_main(int argc, char** argv) {
     if (!o.baseline.empty()) {
       std::ifstream in(o.baseline);
       if (!in) throw std::runtime_error("--baseline: cannot open " + o.baseline);
-      add_baseline_costs(report, json::parse(in));
+      add_baseline(report, json::parse(in));
     }
     report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     write_file(out / "report.json", report_json(report).dump(1) + "\n");

@@ -62,13 +62,26 @@ std::string reference_cell(const CheckResult& k) {
   return s.empty() ? "-" : s;
 }
 
+std::string mean_and_spread(double mean, const std::optional<double>& sd, int count, const std::string& unit) {
+  std::string s = number(mean);
+  if (sd) s += " ± " + number(*sd);
+  if (!unit.empty()) s += " " + unit;
+  if (count > 1) s += " (" + std::to_string(count) + " seeds)";
+  return s;
+}
+
 std::string result_cell(const CheckResult& k) {
-  std::string s = with_unit(k.value, k.unit);
+  std::string s = k.value && k.seed_values.size() > 1
+                      ? mean_and_spread(*k.value, k.seed_sd, static_cast<int>(k.seed_values.size()), k.unit)
+                      : with_unit(k.value, k.unit);
   if (k.difference_percent) {
     char buf[48];
     std::snprintf(buf, sizeof buf, " (%+.2f %%)", *k.difference_percent);
     s += buf;
   }
+  if (k.baseline && k.against_baseline)
+    s += "; baseline " + mean_and_spread(k.baseline->mean, k.baseline->sd, k.baseline->count, k.unit) + ": " +
+         to_string(*k.against_baseline);
   if (!k.note.empty()) s = s == "-" ? k.note : s + " [" + k.note + "]";
   return s;
 }
@@ -112,6 +125,13 @@ json report_json(const Report& r) {
                         {"difference_percent", optional_number(k.difference_percent)},
                         {"verdict", to_string(k.verdict)},
                         {"note", k.note}});
+      if (!k.seed_values.empty())
+        checks.back()["seeds"] = {{"values", k.seed_values}, {"sd", optional_number(k.seed_sd)}, {"count", k.seed_values.size()}};
+      if (k.baseline && k.against_baseline)
+        checks.back()["baseline"] = {{"value", k.baseline->mean},
+                                     {"sd", optional_number(k.baseline->sd)},
+                                     {"count", k.baseline->count},
+                                     {"separation", to_string(*k.against_baseline)}};
     }
     json cases = json::array();
     for (const auto& c : row.cases)
@@ -127,6 +147,10 @@ json report_json(const Report& r) {
   }
   return {{"tier", r.tier},
           {"scheme", r.scheme},
+          {"numerics", r.numerics},
+          {"seeds", r.seeds},
+          {"perturbation", r.perturbation},
+          {"baseline", r.baseline},
           {"solver_version", r.solver_version},
           {"catalogue", r.catalogue},
           {"wall_seconds", r.wall_seconds},
@@ -135,14 +159,45 @@ json report_json(const Report& r) {
           {"rows", rows}};
 }
 
-void add_baseline_costs(Report& r, const json& baseline) {
+namespace {
+
+// A check of a report.json as the statistics of its seeds: a report run
+// without --seeds is one value and no spread.
+std::optional<SeedStatistics> statistics_of(const json& check) {
+  const json& v = check.value("value", json(nullptr));
+  if (!v.is_number()) return std::nullopt;
+  SeedStatistics s;
+  s.mean = v.get<double>(), s.count = 1;
+  if (const auto seeds = check.find("seeds"); seeds != check.end()) {
+    s.count = seeds->value("count", 1);
+    if (const auto sd = seeds->find("sd"); sd != seeds->end() && sd->is_number()) s.sd = sd->get<double>();
+  }
+  return s;
+}
+
+}  // namespace
+
+void add_baseline(Report& r, const json& baseline) {
   std::map<std::string, double> cost;
-  for (const auto& row : baseline.at("rows"))
+  std::map<std::string, SeedStatistics> figure;
+  for (const auto& row : baseline.at("rows")) {
     for (const auto& c : row.at("cases"))
       if (c.value("state", "") == "succeeded") cost[c.at("name")] = c.at("wall_seconds_per_simulated_second");
-  for (auto& row : r.rows)
+    for (const auto& k : row.value("checks", json::array()))
+      if (auto s = statistics_of(k)) figure[row.at("name").get<std::string>() + "/" + k.at("name").get<std::string>()] = *s;
+  }
+  for (auto& row : r.rows) {
     for (auto& c : row.cases)
       if (auto it = cost.find(c.name); it != cost.end()) c.baseline_per_simulated_second = it->second;
+    for (auto& k : row.checks) {
+      const auto it = figure.find(row.name + "/" + k.name);
+      if (it == figure.end() || !k.value) continue;
+      SeedStatistics here;
+      here.mean = *k.value, here.sd = k.seed_sd, here.count = std::max<int>(1, static_cast<int>(k.seed_values.size()));
+      k.baseline = it->second;
+      k.against_baseline = separation(here, it->second);
+    }
+  }
 }
 
 std::string report_markdown(const Report& r) {
@@ -150,6 +205,18 @@ std::string report_markdown(const Report& r) {
   std::ostringstream md;
   md << "# Validation report: tier " << r.tier << ", scheme " << r.scheme << "\n\n";
   md << "Solver " << r.solver_version << ", catalogue `" << r.catalogue << "`. ";
+  if (!r.numerics.empty()) md << "Numerics over the scheme's: `" << r.numerics.dump() << "`. ";
+  if (r.seeds > 1) {
+    char seeds[200];
+    std::snprintf(seeds, sizeof seeds,
+                  "Each case %d times, initial_perturbation seeds 0 (none) to %d of %.3g dx: each result is the seeds' mean "
+                  "± their standard deviation, judged on the mean. ",
+                  r.seeds, r.seeds - 1, r.perturbation);
+    md << seeds;
+  }
+  if (!r.baseline.empty())
+    md << "Beside `" << r.baseline << "`: a difference is beyond the spread when it exceeds twice the standard error of "
+          "the two ensembles' means. ";
   char buf[200];
   std::snprintf(buf, sizeof buf, "%d met, %d missed, %d reported, %d not run; %.0f s of wall time.\n\n", n.met, n.missed,
                 n.reported, n.not_run, r.wall_seconds);

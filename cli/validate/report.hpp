@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "band.hpp"
+#include "ensemble.hpp"
 
 namespace wecopt::validation {
 
@@ -25,6 +26,14 @@ struct CheckResult {
   std::optional<double> difference_percent;  // against the reference, when there is one
   Verdict verdict = Verdict::not_run;
   std::string note;  // why a figure could not be made
+  // Under --seeds N: each seed's value (seed 0 the unperturbed case) and
+  // their standard deviation; `value` is then their mean.
+  std::vector<double> seed_values;
+  std::optional<double> seed_sd;
+  // Under --baseline: the same check in that report, and whether the
+  // difference from it exceeds the two ensembles' spread.
+  std::optional<SeedStatistics> baseline;
+  std::optional<Separation> against_baseline;
 };
 
 struct CaseCost {
@@ -45,6 +54,10 @@ struct RowResult {
 
 struct Report {
   std::string tier, scheme, solver_version, catalogue;
+  nlohmann::json numerics = nlohmann::json::object();  // --numerics' settings over the scheme's
+  int seeds = 1;
+  double perturbation = 0;  // the seeds' initial_perturbation amplitude, in dx
+  std::string baseline;     // the --baseline report's file
   double wall_seconds = 0;
   std::vector<RowResult> rows;
 };
@@ -57,9 +70,10 @@ VerdictCounts count_verdicts(const Report& r);
 int exit_code(const Report& r);
 
 nlohmann::json report_json(const Report& r);
-// Sets each case's baseline cost from an earlier report.json (e.g. the
-// default scheme's), matched by case name.
-void add_baseline_costs(Report& r, const nlohmann::json& baseline);
+// Sets each case's baseline cost and each check's baseline figure with the
+// separation from it, from an earlier report.json (e.g. the default
+// scheme's), matched by case name and by row and check name.
+void add_baseline(Report& r, const nlohmann::json& baseline);
 std::string report_markdown(const Report& r);
 
 }  // namespace wecopt::validation

@@ -1,6 +1,7 @@
 #include "row_evaluation.hpp"
 
 #include <cmath>
+#include <set>
 
 namespace wecopt::validation {
 
@@ -71,6 +72,65 @@ RowResult evaluate_row(const Row& row, Tier tier, RunsByVariant& runs) {
     }
     out.cases.push_back(std::move(c));
   }
+  return out;
+}
+
+namespace {
+
+std::optional<double> mean_of(const std::vector<std::optional<double>>& values) {
+  std::vector<double> present;
+  for (const auto& v : values)
+    if (v && std::isfinite(*v)) present.push_back(*v);
+  if (present.empty()) return std::nullopt;
+  return seed_statistics(present).mean;
+}
+
+const Band* band_of(const Row& row, const std::string& check, Tier tier) {
+  for (const Check& c : row.checks)
+    if (c.name == check)
+      if (auto b = c.bands.find(tier); b != c.bands.end()) return &b->second;
+  return nullptr;
+}
+
+}  // namespace
+
+RowResult evaluate_row(const Row& row, Tier tier, std::vector<RunsByVariant>& seeds) {
+  if (seeds.size() == 1) return evaluate_row(row, tier, seeds.front());
+  std::vector<RowResult> each;
+  for (auto& runs : seeds) each.push_back(evaluate_row(row, tier, runs));
+  RowResult out = each.front();
+  for (std::size_t c = 0; c < out.checks.size(); ++c) {
+    CheckResult& k = out.checks[c];
+    if (k.verdict == Verdict::not_run) continue;
+    std::vector<std::optional<double>> references;
+    std::vector<std::vector<std::optional<double>>> beside(k.beside.size());
+    std::set<std::string> notes;
+    k.seed_values.clear();
+    for (std::size_t s = 0; s < each.size(); ++s) {
+      const CheckResult& e = each[s].checks[c];
+      references.push_back(e.reference.value);
+      for (std::size_t b = 0; b < beside.size(); ++b) beside[b].push_back(e.beside[b].value);
+      if (e.value && std::isfinite(*e.value)) k.seed_values.push_back(*e.value);
+      if (!e.note.empty()) notes.insert("seed " + std::to_string(s) + ": " + e.note);
+    }
+    const SeedStatistics st = seed_statistics(k.seed_values);
+    k.value = st.count > 0 ? std::optional<double>(st.mean) : std::nullopt;
+    k.seed_sd = st.sd;
+    k.reference.value = mean_of(references);
+    for (std::size_t b = 0; b < beside.size(); ++b) k.beside[b].value = mean_of(beside[b]);
+    k.note.clear();
+    for (const auto& n : notes) k.note += (k.note.empty() ? "" : "; ") + n;
+    k.difference_percent.reset();
+    if (k.value && k.reference.value && *k.reference.value != 0)
+      k.difference_percent = 100 * (*k.value / *k.reference.value - 1);
+    // A seed that gave no figure (a run that failed, a record too short)
+    // misses the band as a single run without it would.
+    const bool every_seed = k.seed_values.size() == each.size();
+    if (const Band* band = band_of(row, k.name, tier))
+      k.verdict = judge(*band, every_seed ? k.value : std::nullopt, k.reference.value);
+  }
+  for (std::size_t s = 1; s < each.size(); ++s)
+    out.cases.insert(out.cases.end(), each[s].cases.begin(), each[s].cases.end());
   return out;
 }
 

@@ -11,4 +11,10 @@ namespace wecopt::validation {
 // run in the tier lists its checks as not run.
 RowResult evaluate_row(const Row& row, Tier tier, RunsByVariant& runs);
 
+// The same row over an ensemble: `seeds[k]` the runs of seed k (seed 0 the
+// unperturbed case). Each check's value and reference are the means over the
+// seeds that gave one, judged on the mean; `seed_values` and `seed_sd` say
+// how far the seeds spread. Every seed's cases are in the row's costs.
+RowResult evaluate_row(const Row& row, Tier tier, std::vector<RunsByVariant>& seeds);
+
 }  // namespace wecopt::validation

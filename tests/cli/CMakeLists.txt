@@ -6,7 +6,8 @@ if(NOT TARGET wecopt_cli)
 endif()
 # `wecopt analyze`'s analysis (wave_run_analysis_test.cpp) links the same library.
 add_executable(wecopt_cli_tests band_test.cpp catalogue_test.cpp report_test.cpp run_figures_test.cpp
-               wave_run_analysis_test.cpp potential_flow_report_test.cpp potential_flow_motion_test.cpp)
+               wave_run_analysis_test.cpp potential_flow_report_test.cpp potential_flow_motion_test.cpp
+               ensemble_test.cpp)
 target_link_libraries(wecopt_cli_tests PRIVATE wecopt_cli GTest::gtest_main)
 target_compile_definitions(wecopt_cli_tests PRIVATE
   WECOPT_VALIDATION_DIR="${CMAKE_SOURCE_DIR}/studies/validation"

@@ -16,7 +16,7 @@ wv::Report two_rows(wv::Verdict second) {
   k.reference = {0.0, "a still tank keeps its level"};
   k.value = 0.05, k.verdict = wv::Verdict::met;
   a.checks.push_back(k);
-  a.cases.push_back({"still_tank.quick", "succeeded", 20.0, 4.0, 1500, false});
+  a.cases.push_back({"still_tank.quick", "succeeded", 20.0, 4.0, 1500, false, std::nullopt});
   wv::RowResult b;
   b.name = "point_absorber", b.title = "Point absorber";
   wv::CheckResult p;
@@ -66,7 +66,7 @@ TEST(ValidationReport, CostsAgainstABaselineReportByCaseName) {
   wv::Report r = two_rows(wv::Verdict::met);
   nlohmann::json baseline = wv::report_json(two_rows(wv::Verdict::met));
   baseline["rows"][0]["cases"][0]["wall_seconds_per_simulated_second"] = 2.5;
-  wv::add_baseline_costs(r, baseline);
+  wv::add_baseline(r, baseline);
   ASSERT_TRUE(r.rows[0].cases[0].baseline_per_simulated_second);
   EXPECT_DOUBLE_EQ(*r.rows[0].cases[0].baseline_per_simulated_second, 2.5);
   EXPECT_NE(wv::report_markdown(r).find("still_tank.quick: 5 s/s, x2.00 of the baseline"), std::string::npos);
