@@ -47,7 +47,7 @@ const char* validate_usage =
     "usage: wecopt validate [--tier quick|full] [--scheme NAME] [--only ROW[,ROW]] [--db FILE]\n"
     "                       [--data DIR] [--out DIR] [--threads N] [--catalogue FILE]\n"
     "                       [--seeds N [--perturbation A]] [--numerics KEY=VALUE ...]\n"
-    "                       [--baseline REPORT.json] [--accept-solver VERSION ...]\n\n"
+    "                       [--baseline REPORT.json] [--accept-solver VERSION ...] [--report-only]\n\n"
     "Runs the validation catalogue: each row's cases (still tank, floating box, Table 3.1,\n"
     "section 6.2.1, JONSWAP, OWC, overtopping, point absorber, roll decay) at the tier's\n"
     "resolution, each figure beside its reference (theory, experiment or the thesis) and\n"
@@ -74,7 +74,11 @@ const char* validate_usage =
     "                   (twice the standard error of the difference of their means)\n"
     "  --accept-solver V finished cases of solver version V answer this run too (repeatable):\n"
     "                   for a solver change that moves no figure (a refactor proven bit-identical),\n"
-    "                   so hours of full-tier runs are not spent again\n\n"
+    "                   so hours of full-tier runs are not spent again\n"
+    "  --report-only    runs nothing and writes nothing to the store: the report of the cases\n"
+    "                   that have finished (by their hash, under this or an accepted solver),\n"
+    "                   each row with an unfinished case listed as not run; safe beside the\n"
+    "                   process that runs the store's cases\n\n"
     "Exit status: 0 every band met, 1 a band missed (or a case failed), 2 bad usage or\n"
     "catalogue, 130 stopped (run the same command again to continue).\n";
 
@@ -86,7 +90,7 @@ struct ValidateOptions {
   json numerics = json::object();
   int threads = 0, seeds = 1;
   double perturbation = 1e-6;
-  bool help = false;
+  bool help = false, report_only = false;
 };
 
 ValidateOptions parse_options(int argc, char** argv) {
@@ -95,6 +99,10 @@ ValidateOptions parse_options(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       o.help = true;
+      continue;
+    }
+    if (a == "--report-only") {
+      o.report_only = true;
       continue;
     }
     if (i + 1 >= argc) throw std::invalid_argument(a + (a.rfind("--", 0) == 0 ? " needs a value" : ": unexpected argument"));
@@ -126,7 +134,7 @@ ValidateOptions parse_options(int argc, char** argv) {
     } else {
       throw std::invalid_argument("unknown option " + a +
                                   " (allowed: --tier, --scheme, --only, --db, --data, --out, --threads, --catalogue, --baseline, "
-                                  "--accept-solver, --seeds, --perturbation, --numerics)");
+                                  "--accept-solver, --seeds, --perturbation, --numerics, --report-only)");
     }
   }
   if (o.out.empty()) {
@@ -214,13 +222,18 @@ std::int64_t run_cases(db::Store& store, const json& body, const ValidateOptions
   return id;
 }
 
-CaseRun case_run(db::Store& store, const db::CaseRecord& listed, const fs::path& data_dir, const PlannedCase& plan,
-                 double started_at) {
-  const auto c = store.case_by_id(listed.id);
+// `c` as Store::case_by_id gives it (its JSON and artifacts).
+CaseRun case_run(const std::optional<db::CaseRecord>& c, const std::string& name, const fs::path& data_dir,
+                 const PlannedCase& plan, double started_at) {
   CaseRun r;
-  r.variant = plan.variant->name, r.case_name = listed.name;
+  r.variant = plan.variant->name, r.case_name = name;
+  if (!c) {
+    r.state = "not finished", r.error = "not finished in the store (queued, running or not submitted)";
+    return r;
+  }
   r.case_json = c->case_json;
   r.state = db::to_string(c->state);
+  r.solver_version = c->solver_version;
   r.error = c->error.value_or("");
   r.end_time = c->end_time;
   r.from_store = c->cached_from.has_value() || (c->finished_at && *c->finished_at < started_at);
@@ -282,20 +295,29 @@ int validate_main(int argc, char** argv) {
     const fs::path out(o.out), data_dir = fs::absolute(o.data);
     fs::create_directories(out);
     if (fs::path(o.db).has_parent_path()) fs::create_directories(fs::path(o.db).parent_path());
+    if (o.report_only && !fs::exists(o.db)) throw std::runtime_error("--report-only: there is no store " + o.db);
     db::Store store(o.db, solver_version());
     store.accept_solver_versions(o.accepted_solver_versions);
-    const std::int64_t id = run_cases(store, body, o, data_dir);
-    if (stop_requested) {
-      std::fprintf(stderr, "wecopt validate: stopped; run the same command again to continue\n");
-      return 130;
+    std::vector<std::pair<std::string, std::optional<db::CaseRecord>>> finished;
+    if (o.report_only) {
+      for (const auto& c : server::parse_study_request(body, {}).cases) finished.emplace_back(c.name, store.finished_case(c.case_hash));
+    } else {
+      const std::int64_t id = run_cases(store, body, o, data_dir);
+      if (stop_requested) {
+        std::fprintf(stderr, "wecopt validate: stopped; run the same command again to continue\n");
+        return 130;
+      }
+      for (const auto& c : store.list_cases(id, {}).cases) finished.emplace_back(c.name, store.case_by_id(c.id));
     }
 
     std::map<std::string, std::unique_ptr<RunFiles>> files;
     std::map<const Row*, std::vector<RunsByVariant>> runs_of_row;
-    for (const auto& c : store.list_cases(id, {}).cases) {
-      auto plan = planned.find(c.name);
+    std::map<const Row*, std::vector<std::string>> unfinished;
+    for (const auto& [name, c] : finished) {
+      auto plan = planned.find(name);
       if (plan == planned.end()) continue;
-      auto& f = files[c.name] = std::make_unique<RunFiles>(case_run(store, c, data_dir, plan->second, started_unix));
+      if (!c) unfinished[plan->second.row].push_back(name);
+      auto& f = files[name] = std::make_unique<RunFiles>(case_run(c, name, data_dir, plan->second, started_unix));
       auto& seeds = runs_of_row[plan->second.row];
       seeds.resize(o.seeds);
       seeds[plan->second.seed][plan->second.variant->name] = f.get();
@@ -309,12 +331,19 @@ int validate_main(int argc, char** argv) {
     report.seeds = o.seeds;
     report.perturbation = o.seeds > 1 ? o.perturbation : 0;
     report.baseline = o.baseline;
+    report.report_only = o.report_only;
     for (const Row& row : catalogue.rows) {
       if (!o.only.empty() && !o.only.count(row.name)) continue;
       auto& seeds = runs_of_row[&row];
       seeds.resize(o.seeds);
       RowResult result = evaluate_row(row, o.tier, seeds);
-      if (row.runs_in(o.tier))
+      if (auto u = unfinished.find(&row); u != unfinished.end()) {
+        std::string names;
+        for (const auto& n : u->second) names += (names.empty() ? "" : ", ") + n;
+        for (auto& k : result.checks) k.verdict = Verdict::not_run, k.value.reset(), k.difference_percent.reset(),
+                                      k.note = "not finished in the store: " + names;
+      }
+      if (row.runs_in(o.tier) && !unfinished.count(&row))
         for (std::size_t k = 0; k < row.plots.size(); ++k) {
           const std::string file = row.name + (row.plots.size() > 1 ? "_" + std::to_string(k + 1) : "") + ".svg";
           try {

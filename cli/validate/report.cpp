@@ -142,7 +142,8 @@ json report_json(const Report& r) {
                        {"wall_seconds_per_simulated_second", c.per_simulated_second()},
                        {"particles", c.particles},
                        {"from_store", c.from_store},
-                       {"baseline_wall_seconds_per_simulated_second", optional_number(c.baseline_per_simulated_second)}});
+                       {"baseline_wall_seconds_per_simulated_second", optional_number(c.baseline_per_simulated_second)},
+                       {"solver_version", c.solver_version}});
     rows.push_back({{"name", row.name}, {"title", row.title}, {"checks", checks}, {"cases", cases}, {"figures", row.figures}});
   }
   return {{"tier", r.tier},
@@ -151,6 +152,7 @@ json report_json(const Report& r) {
           {"seeds", r.seeds},
           {"perturbation", r.perturbation},
           {"baseline", r.baseline},
+          {"report_only", r.report_only},
           {"solver_version", r.solver_version},
           {"catalogue", r.catalogue},
           {"wall_seconds", r.wall_seconds},
@@ -205,6 +207,9 @@ std::string report_markdown(const Report& r) {
   std::ostringstream md;
   md << "# Validation report: tier " << r.tier << ", scheme " << r.scheme << "\n\n";
   md << "Solver " << r.solver_version << ", catalogue `" << r.catalogue << "`. ";
+  if (r.report_only)
+    md << "Report only: nothing was run; each case is the store's finished run of its hash, and a row with an "
+          "unfinished case is not run. ";
   if (!r.numerics.empty()) md << "Numerics over the scheme's: `" << r.numerics.dump() << "`. ";
   if (r.seeds > 1) {
     char seeds[200];
@@ -221,6 +226,14 @@ std::string report_markdown(const Report& r) {
   std::snprintf(buf, sizeof buf, "%d met, %d missed, %d reported, %d not run; %.0f s of wall time.\n\n", n.met, n.missed,
                 n.reported, n.not_run, r.wall_seconds);
   md << buf;
+  // Cases an older solver computed (--accept-solver) are named, so no figure is taken for this version's.
+  std::map<std::string, int> by_version;
+  for (const auto& row : r.rows)
+    for (const auto& c : row.cases)
+      if (!c.solver_version.empty() && c.solver_version != r.solver_version) ++by_version[c.solver_version];
+  for (const auto& [version, count] : by_version)
+    md << count << (count == 1 ? " case was" : " cases were") << " computed by solver " << version
+       << " (accepted for this one).\n\n";
   md << "| row | check | reference (source) | band | result | verdict | cost (wall s per simulated s) |\n";
   md << "|---|---|---|---|---|---|---|\n";
   for (const auto& row : r.rows) {

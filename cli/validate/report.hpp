@@ -42,6 +42,7 @@ struct CaseCost {
   long particles = 0;
   bool from_store = false;  // not run by this invocation
   std::optional<double> baseline_per_simulated_second;  // the same case in the --baseline report
+  std::string solver_version;  // the solver that computed it, when known
   double per_simulated_second() const { return simulated_seconds > 0 ? wall_seconds / simulated_seconds : 0; }
 };
 
@@ -58,6 +59,7 @@ struct Report {
   int seeds = 1;
   double perturbation = 0;  // the seeds' initial_perturbation amplitude, in dx
   std::string baseline;     // the --baseline report's file
+  bool report_only = false; // --report-only: nothing ran, unfinished rows are not run
   double wall_seconds = 0;
   std::vector<RowResult> rows;
 };

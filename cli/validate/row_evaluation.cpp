@@ -63,7 +63,7 @@ RowResult evaluate_row(const Row& row, Tier tier, RunsByVariant& runs) {
     if (!files) continue;
     const CaseRun& r = files->run();
     CaseCost c;
-    c.name = r.case_name, c.state = r.state, c.from_store = r.from_store;
+    c.name = r.case_name, c.state = r.state, c.from_store = r.from_store, c.solver_version = r.solver_version;
     c.wall_seconds = r.wall_seconds, c.simulated_seconds = r.end_time;
     try {
       if (r.state == "succeeded") c.particles = files->summary().at("particles").at("total").get<long>();

@@ -34,6 +34,7 @@ struct CaseRun {
   std::string variant, case_name;
   nlohmann::json case_json;  // canonical, as stored
   std::string state;         // succeeded, failed, cancelled, ...
+  std::string solver_version;  // the solver that computed it (an accepted older one, for a cached case)
   std::string error;
   std::filesystem::path dir;  // holds summary.json and results.h5
   double wall_seconds = 0, end_time = 0;

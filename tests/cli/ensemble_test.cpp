@@ -102,7 +102,7 @@ TEST(ValidationEnsemble, AReportBesideItsBaselineSaysWhetherEachDifferenceExceed
     k.name = "EEI", k.unit = "%", k.value = mean, k.seed_sd = sd, k.seed_values = {mean, mean, mean, mean, mean};
     k.verdict = wv::Verdict::reported;
     row.checks = {k};
-    row.cases.push_back({"owc.quick", "succeeded", 20.0, 4.0, 1500, false, std::nullopt});
+    row.cases.push_back({"owc.quick", "succeeded", 20.0, 4.0, 1500, false, std::nullopt, ""});
     r.rows = {row};
     return r;
   };

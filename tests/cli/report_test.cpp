@@ -16,7 +16,7 @@ wv::Report two_rows(wv::Verdict second) {
   k.reference = {0.0, "a still tank keeps its level"};
   k.value = 0.05, k.verdict = wv::Verdict::met;
   a.checks.push_back(k);
-  a.cases.push_back({"still_tank.quick", "succeeded", 20.0, 4.0, 1500, false, std::nullopt});
+  a.cases.push_back({"still_tank.quick", "succeeded", 20.0, 4.0, 1500, false, std::nullopt, ""});
   wv::RowResult b;
   b.name = "point_absorber", b.title = "Point absorber";
   wv::CheckResult p;
@@ -71,4 +71,13 @@ TEST(ValidationReport, CostsAgainstABaselineReportByCaseName) {
   EXPECT_DOUBLE_EQ(*r.rows[0].cases[0].baseline_per_simulated_second, 2.5);
   EXPECT_NE(wv::report_markdown(r).find("still_tank.quick: 5 s/s, x2.00 of the baseline"), std::string::npos);
   EXPECT_DOUBLE_EQ(wv::report_json(r)["rows"][0]["cases"][0]["baseline_wall_seconds_per_simulated_second"].get<double>(), 2.5);
+}
+
+TEST(ValidationReport, CasesAnOlderAcceptedSolverComputedAreNamed) {
+  wv::Report r = two_rows(wv::Verdict::met);
+  EXPECT_EQ(wv::report_markdown(r).find("computed by solver"), std::string::npos);
+  r.rows[0].cases[0].solver_version = "0.1.0+1823662878d5";
+  const std::string md = wv::report_markdown(r);
+  EXPECT_NE(md.find("1 case was computed by solver 0.1.0+1823662878d5 (accepted for this one)."), std::string::npos) << md;
+  EXPECT_EQ(wv::report_json(r)["rows"][0]["cases"][0]["solver_version"], "0.1.0+1823662878d5");
 }

@@ -55,3 +55,21 @@ if(first_from_store OR NOT again_from_store)
   message(FATAL_ERROR "the still tank's case: from the store on the first run ${first_from_store}, on the rerun "
                       "${again_from_store}; the rerun must answer it from the store:\n${log2}")
 endif()
+# The report of what the store holds, running nothing: the same verdicts,
+# every case from the store; and a store that is not there is refused.
+execute_process(COMMAND ${WECOPT} validate --tier quick --report-only --out ${OUT}-report-only --db ${OUT}/validation.db
+                        --data ${OUT}/data
+                RESULT_VARIABLE rc3 OUTPUT_QUIET ERROR_VARIABLE log3)
+file(READ ${OUT}-report-only/report.json report3)
+string(JSON missed3 GET ${report3} verdicts missed)
+string(JSON met3 GET ${report3} verdicts met)
+string(JSON only3 GET ${report3} report_only)
+if(NOT rc3 EQUAL rc OR NOT missed3 EQUAL missed OR NOT met3 EQUAL met OR NOT only3)
+  message(FATAL_ERROR "--report-only gave exit ${rc3}, ${met3} met and ${missed3} missed (report_only ${only3}); "
+                      "the run gave ${rc}, ${met} and ${missed}:\n${log3}")
+endif()
+execute_process(COMMAND ${WECOPT} validate --tier quick --report-only --out ${OUT}-none --db ${OUT}-none/absent.db
+                RESULT_VARIABLE rc4 OUTPUT_QUIET ERROR_VARIABLE log4)
+if(rc4 EQUAL 0 OR NOT log4 MATCHES "there is no store")
+  message(FATAL_ERROR "--report-only on a missing store exited ${rc4}:\n${log4}")
+endif()

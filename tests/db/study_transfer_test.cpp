@@ -223,6 +223,32 @@ TEST(StudyTransfer, CasesOfAnotherSolverVersionAnswerOtherStudiesOnlyWhenAccepte
   ASSERT_TRUE(answered.cached_from);
 }
 
+// What `wecopt validate --report-only` reads: the cache's answer for a
+// hash, found without claiming or writing anything.
+TEST(StudyTransfer, AFinishedCaseIsFoundByItsHashUnderThisOrAnAcceptedVersionWithoutWriting) {
+  test::TempDb db;
+  export_mid_study(db.path(), "v1");  // cases a and b succeeded, c queued
+  const Totals before = totals(db.path());
+  {
+    Store same(db.path(), "v1");
+    const auto a = same.finished_case("a");
+    ASSERT_TRUE(a);
+    EXPECT_EQ(a->state, CaseState::succeeded);
+    EXPECT_EQ(a->results.at("eei"), 1.0);
+    ASSERT_EQ(a->artifacts.size(), 1u);
+    EXPECT_FALSE(same.finished_case("c")) << "a queued case is not finished";
+    EXPECT_FALSE(same.finished_case("nowhere"));
+  }
+  Store newer(db.path(), "v2");
+  EXPECT_FALSE(newer.finished_case("a")) << "another version's result without --accept-solver";
+  newer.accept_solver_versions({"v1"});
+  const auto accepted = newer.finished_case("b");
+  ASSERT_TRUE(accepted);
+  EXPECT_EQ(accepted->solver_version, "v1");
+  EXPECT_EQ(totals(db.path()), before);
+  EXPECT_EQ(newer.case_counts().queued, 1);
+}
+
 TEST(StudyTransfer, ABadDocumentIsRefusedNamingEveryField) {
   test::TempDb from, to;
   auto doc = export_mid_study(from.path());

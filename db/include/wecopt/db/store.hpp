@@ -97,6 +97,10 @@ class Store {
 
   // Cases.
   std::optional<CaseRecord> case_by_id(std::int64_t id);
+  // The case of any study that computed this hash and succeeded, under this
+  // solver version (preferred) or an accepted one: what the cache would
+  // answer with, read without claiming or writing anything.
+  std::optional<CaseRecord> finished_case(const std::string& hash);
   CasePage list_cases(std::int64_t study_id, const CaseQuery& q);
   StateCounts case_counts();
 
