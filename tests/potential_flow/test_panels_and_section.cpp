@@ -90,7 +90,7 @@ TEST(WettedSection, RefusesADryASubmergedAndATwoPieceBody) {
   }
 }
 
-TEST(FrequencySolve, RefusesADraftToTheBedAndAWaveShorterThanFourPanels) {
+TEST(FrequencySolve, RefusesADraftToTheBedAndAWaveTheMeshCannotHoldSayingWhichWayToGo) {
   EXPECT_THROW(solve_frequency(test::floating(test::box(0.3, 0.4), 0.4), 5.0, 1000, 9.81), std::invalid_argument);
   Discretisation few;
   few.max_panels = 200;
@@ -98,7 +98,14 @@ TEST(FrequencySolve, RefusesADraftToTheBedAndAWaveShorterThanFourPanels) {
     solve_frequency(test::floating(test::box(0.3, 0.1), 0.4), 2 * std::numbers::pi / 0.3, 1000, 9.81, few);
     ADD_FAILURE() << "a 0.14 m wave on 200 panels was accepted";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("shorter than 4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("4 or more free-surface panels per wavelength"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("use a longer period"), std::string::npos) << e.what();
+  }
+  try {
+    solve_frequency(test::floating(test::box(0.3, 0.1), 0.4), 2 * std::numbers::pi / 100.0, 1000, 9.81, few);
+    ADD_FAILURE() << "a 200 m wave on 200 panels was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("use a shorter period"), std::string::npos) << e.what();
   }
 }
 

@@ -77,10 +77,16 @@ FluidBoundary mesh_within_limit(const FloatingSection& s, double wavelength, dou
     FluidBoundary b = fluid_boundary(s, longest, distance, mesh);
     if (static_cast<int>(b.panels.size()) <= mesh.max_panels) return b;
     longest *= 1.1 * static_cast<double>(b.panels.size()) / mesh.max_panels;
-    if (wavelength / longest < 4)
-      throw std::invalid_argument("period too short: its wavelength " + format_number(wavelength) +
-                                  " m is shorter than 4 free-surface panels within max_panels = " +
-                                  std::to_string(mesh.max_panels) + "; use a longer period");
+    if (wavelength / longest < 4) {
+      // The body's panels are fixed; the free surface reaches `distance` (a few wavelengths) each
+      // side: a short wave needs fine panels, a long one a long domain.
+      const bool long_wave = distance > 50 * s.depth;
+      throw std::invalid_argument("cannot mesh the fluid within max_panels = " + std::to_string(mesh.max_panels) +
+                                  " at 4 or more free-surface panels per wavelength: the wavelength is " +
+                                  format_number(wavelength) + " m and the truncations lie " + format_number(distance) +
+                                  " m from the body; " +
+                                  (long_wave ? "use a shorter period" : "use a longer period"));
+    }
   }
   throw std::invalid_argument("cannot mesh the fluid within max_panels = " + std::to_string(mesh.max_panels));
 }
