@@ -104,6 +104,18 @@ def fit(t, z, until, w, A, B, M, C):
     return b, misfit(b), misfit(0.0), t
 
 
+def turning_points(t, z):
+    """Times of the extrema of z after the release, by a parabola through each
+    sampled extremum and its neighbours."""
+    out = []
+    for k in range(1, len(z) - 1):
+        if (z[k] - z[k - 1]) * (z[k + 1] - z[k]) < 0:
+            d = z[k - 1] - 2 * z[k] + z[k + 1]
+            dt = t[k + 1] - t[k]
+            out.append(t[k] + (0.5 * (z[k - 1] - z[k + 1]) / d * dt if d != 0 else 0))
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("case")
@@ -133,6 +145,9 @@ def main():
               "(damping ratio +%.4f) rms %.2f mm (z_eq %.4f m)" %
               (run, a.until, 1e3 * e_pf, z_eq0, b, zeta_extra, 1e3 * e_fit, z_eq))
         curves.append((run, tf, z[t <= a.until], model0, model))
+        print("  turning points (s): SPH %s; potential flow %s" %
+              (" ".join("%.3f" % v for v in turning_points(tf, z[t <= a.until])),
+               " ".join("%.3f" % v for v in turning_points(tf, model0))))
     if a.plot:
         import matplotlib
         matplotlib.use("Agg")
