@@ -1,4 +1,4 @@
-// wecopt analyze DIR [--spin-up S] [--until S]
+// wecopt analyze DIR [--spin-up S] [--until S] [--stop-when RULE]
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "device_report.hpp"
+#include "stop_when_replay.hpp"
 #include "wave_run_analysis.hpp"
 #include "wecopt/solver/results_file.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 
 void analyze_usage(FILE* to) {
   std::fprintf(to,
-               "usage: wecopt analyze DIR [--spin-up SECONDS] [--until SECONDS]\n\n"
+               "usage: wecopt analyze DIR [--spin-up SECONDS] [--until SECONDS] [--stop-when RULE]\n\n"
                "Analyses every wave gauge of a finished wave-tank run in DIR (results.h5 and\n"
                "summary.json from `wecopt sim`): dominant frequency, harmonics, zero-up-crossing\n"
                "height, Hm0, peak frequency, energy density, RMSE against Stokes second order,\n"
@@ -26,6 +27,11 @@ void analyze_usage(FILE* to) {
                "  --spin-up S   discard samples before t = S (default: the wave's arrival at the\n"
                "                farthest gauge at the group velocity, plus 3 periods)\n"
                "  --until S     discard samples after t = S (default: keep to the end)\n"
+               "  --stop-when RULE  replays a case's stop_when rule, e.g.\n"
+               "                '{\"figure\": \"EEI\", \"relative_se\": 0.02, \"min_periods\": 10}', on this run:\n"
+               "                the figure after each whole period of the device's window, where the\n"
+               "                rule would have stopped the run, the time that saves and the stopped\n"
+               "                figure's distance from the full run's in its SE (OWC and overtopping)\n"
                "A device's window is the case's \"analysis\" unless --spin-up/--until replace its ends.\n"
                "A part that cannot be computed (e.g. the two-gauge reflection at a spacing near half a\n"
                "wavelength) reads \"not computed: <why>\"; the rest is still reported.\n");
@@ -107,6 +113,7 @@ void print_table(const nlohmann::json& a) {
 int analyze_main(int argc, char** argv) {
   std::string dir;
   WaveAnalysisOptions options;
+  std::optional<StopRule> stop_rule;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
     try {
@@ -115,6 +122,19 @@ int analyze_main(int argc, char** argv) {
         return 0;
       } else if ((a == "--spin-up" || a == "--until") && i + 1 < argc) {
         (a == "--spin-up" ? options.spin_up : options.until) = std::stod(argv[++i]);
+      } else if (a == "--stop-when" && i + 1 < argc) {
+        const std::string text = argv[++i];
+        if (!nlohmann::json::accept(text)) {
+          std::fprintf(stderr, "wecopt analyze: --stop-when needs a JSON object, e.g. "
+                               "'{\"figure\": \"EEI\", \"relative_se\": 0.02}' (got %s)\n", text.c_str());
+          return 2;
+        }
+        try {
+          stop_rule = parse_stop_rule(nlohmann::json::parse(text));
+        } catch (const CaseError& e) {
+          std::fprintf(stderr, "wecopt analyze: --stop-when: %s\n", e.what());
+          return 2;
+        }
       } else if (!a.empty() && a[0] == '-') {
         std::fprintf(stderr, "wecopt analyze: unknown option %s (or it needs a value)\n", a.c_str());
         analyze_usage(stderr);
@@ -154,6 +174,11 @@ int analyze_main(int argc, char** argv) {
       analysis = analyze_wave_run(read_all_series((root / "results.h5").string()), figures, options);
     if (!device.empty()) analysis["devices"] = device;
     add_overtopping_at_incident_height(analysis);
+    std::optional<devices::StopReplay> replay;
+    if (stop_rule) {
+      replay = devices::replay_stop_rule(dir, *stop_rule);
+      analysis["stop_when_replay"] = devices::replay_json(*replay);
+    }
     std::ofstream(root / "analysis.json") << analysis.dump(1) << "\n";
     if (analysis.contains("wave")) print_table(analysis);
     if (!device.empty()) {
@@ -161,6 +186,7 @@ int analyze_main(int argc, char** argv) {
       if (const auto why = why_not(device); !why.empty()) std::printf("devices: %s\n", why.c_str());
       else print_device_report(analysis["devices"]);
     }
+    if (replay) print_replay(*replay);
     std::printf("\nwritten to %s\n", (root / "analysis.json").string().c_str());
     return 0;
   } catch (const std::exception& e) {

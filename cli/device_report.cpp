@@ -41,7 +41,8 @@ nlohmann::json device_report(const std::string& dir, const nlohmann::json& summa
     for (const auto& [name, f] : summary_figures.items())
       if (f.is_object() && f.contains("inputs") && f["inputs"].is_object() && f["inputs"].contains("window_start"))
         asked = devices::window_from_inputs(f["inputs"]);
-    window = devices::AnalysisWindow{start.value_or(asked.start), until.value_or(asked.end)};
+    // The period stays too, so the figures keep their standard errors.
+    window = devices::AnalysisWindow{start.value_or(asked.start), until.value_or(asked.end), asked.period};
   }
   return devices::device_figures(dir, window);
 }

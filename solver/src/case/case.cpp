@@ -204,6 +204,27 @@ void register_case_section(const std::string& key, CaseSection section, int stag
   all.insert(at, RegisteredSection{key, std::move(section), stage});
 }
 
+namespace {
+StopRule read_stop_rule(FieldReader& f) {
+  StopRule rule;
+  rule.figure = f.string("figure", std::nullopt);
+  if (rule.figure.empty()) f.fail("figure", "must name a figure of merit, e.g. \"EEI\"");
+  rule.relative_se = f.number("relative_se", std::nullopt, 1e-6, 1.0);
+  rule.min_periods = static_cast<int>(f.integer("min_periods", 10, 3, 100000));
+  return rule;
+}
+}  // namespace
+
+StopRule parse_stop_rule(const nlohmann::json& j) {
+  std::vector<FieldError> errors;
+  FieldReader r(j, "", errors, nullptr);
+  StopRule rule;
+  if (j.is_object()) rule = read_stop_rule(r);
+  else errors.push_back({"", "must be an object {\"figure\", \"relative_se\", \"min_periods\"}"});
+  if (!errors.empty()) throw CaseError(errors);
+  return rule;
+}
+
 Case parse_case(const nlohmann::json& j) {
   std::vector<FieldError> errors;
   Case c;
@@ -253,15 +274,7 @@ Case parse_case(const nlohmann::json& j) {
       c.initial_perturbation.amplitude = f.number("amplitude", std::nullopt, 0.0, 0.01);
       c.initial_perturbation.seed = static_cast<std::uint64_t>(f.integer("seed", std::nullopt, 0, 2147483647));
     });
-  if (r.has("stop_when"))
-    r.object("stop_when", true, [&](FieldReader& f) {
-      StopRule rule;
-      rule.figure = f.string("figure", std::nullopt);
-      if (rule.figure.empty()) f.fail("figure", "must name a figure of merit, e.g. \"EEI\"");
-      rule.relative_se = f.number("relative_se", std::nullopt, 1e-6, 1.0);
-      rule.min_periods = static_cast<int>(f.integer("min_periods", 10, 3, 100000));
-      c.stop_when = rule;
-    });
+  if (r.has("stop_when")) r.object("stop_when", true, [&](FieldReader& f) { c.stop_when = read_stop_rule(f); });
   r.array("gauges", false, [&](FieldReader& g, std::size_t i) { read_gauge(g, i, c); });
   r.array("bodies", false, [&](FieldReader& b, std::size_t i) { read_body(b, i, c); });
   // Read before the sections, so a waves section's own zones come after these.

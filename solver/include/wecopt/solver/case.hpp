@@ -79,6 +79,9 @@ void register_case_section(const std::string& key, CaseSection section, int stag
 
 // Reads and validates a case. Throws CaseError naming every bad field.
 Case parse_case(const nlohmann::json& j);
+// A case's "stop_when" on its own (`wecopt analyze --stop-when`), with the
+// case's ranges; CaseError names the bad field.
+StopRule parse_stop_rule(const nlohmann::json& j);
 Case load_case_file(const std::string& path);
 
 // Hash of the canonical JSON with numbers rounded to 10 significant

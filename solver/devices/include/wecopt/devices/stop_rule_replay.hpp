@@ -1,0 +1,42 @@
+#pragma once
+// A stop_when rule replayed on a finished run (`wecopt analyze DIR
+// --stop-when RULE`; the table is printed by cli/stop_when_replay.cpp): the device figure after each whole period of its
+// window, recomputed from the run's records by the same figure code the
+// solver checks, the first period after which the rule holds, and what
+// stopping there would have saved and cost against the full run. So a
+// pilot run says which rule a study can afford before the study runs.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "wecopt/solver/case.hpp"
+
+namespace wecopt::devices {
+
+struct StopReplayCheck {
+  double time = 0;  // the window's start plus k whole periods
+  double value = 0, se = 0;
+  int periods = 0;
+  bool holds = false;
+};
+
+struct StopReplay {
+  StopRule rule;
+  std::string monitor;  // the device monitor that reports the figure
+  std::vector<StopReplayCheck> checks;
+  std::optional<std::size_t> stop;  // the first check that holds
+  double simulated_time = 0, wall_seconds = 0;  // of the full run
+  double full_value = 0, full_se = 0;
+  int full_periods = 0;
+};
+
+// Throws std::runtime_error when no device monitor of the run reports the
+// figure (bodies' figures are not replayed: their window counts back from
+// the run's end) or its window has no wave period.
+StopReplay replay_stop_rule(const std::string& dir, const StopRule& rule);
+
+nlohmann::json replay_json(const StopReplay& r);
+
+}  // namespace wecopt::devices
