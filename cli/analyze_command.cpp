@@ -31,7 +31,7 @@ void analyze_usage(FILE* to) {
                "                '{\"figure\": \"EEI\", \"relative_se\": 0.02, \"min_periods\": 10}', on this run:\n"
                "                the figure after each whole period of the device's window, where the\n"
                "                rule would have stopped the run, the time that saves and the stopped\n"
-               "                figure's distance from the full run's in its SE (OWC and overtopping)\n"
+               "                figure's distance from the full run's in its SE (OWC, overtopping, bodies)\n"
                "A device's window is the case's \"analysis\" unless --spin-up/--until replace its ends.\n"
                "A part that cannot be computed (e.g. the two-gauge reflection at a spacing near half a\n"
                "wavelength) reads \"not computed: <why>\"; the rest is still reported.\n");

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "wecopt/devices/stop_rule_replay.hpp"
+#include "wecopt/solver/case.hpp"
 #include "wecopt/solver/results_file.hpp"
 #include "wecopt/waves/period_statistics.hpp"
 
@@ -110,5 +111,75 @@ TEST(StopRuleReplay, EachWholePeriodIsCheckedAsTheSolverWouldAndTheFirstThatHold
   EXPECT_FALSE(devices::replay_stop_rule(dir, rule).stop);
   rule.figure = "buoy.mean_power";
   EXPECT_THROW(devices::replay_stop_rule(dir, rule), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+namespace {
+
+// A heaving buoy whose PTO power is 1, 2, 3 W/m in turn, one value per
+// wave period of 2 s from the analysis' from_time of 1 s, over 21 s.
+class HandMadeBuoy final : public SeriesMonitor {
+ public:
+  HandMadeBuoy() {
+    series_ = {{"time", "s", {}}, {"x", "m", {}}, {"z", "m", {}}, {"angle", "rad", {}}, {"pto_power", "W/m", {}}};
+    for (int i = 0; i <= 2100; ++i) {
+      const double t = 0.01 * i;
+      const int k = static_cast<int>(std::floor((t - 1) / T + 1e-9));
+      series_[0].values.push_back(t);
+      series_[1].values.push_back(1.0);
+      series_[2].values.push_back(0.4 + 0.01 * std::sin(2 * std::numbers::pi * t / T));
+      series_[3].values.push_back(0.0);
+      series_[4].values.push_back(t < 1 ? 0.0 : 1.0 + k % 3);
+    }
+  }
+  std::string name() const override { return "buoy"; }
+  void sample(const SimulationView&) override {}
+};
+
+}  // namespace
+
+TEST(StopRuleReplay, ABodysFigureIsReplayedOnItsRecordCutAtEachWavePeriod) {
+  const nlohmann::json j = {
+      {"name", "hand-made buoy"}, {"dx", 0.02}, {"end_time", 21.0},
+      {"tank", {{"length", 2.0}, {"height", 1.0}}},
+      {"fluid_regions", {{{"rectangle", {{"min", {0, 0}}, {"max", {2.0, 0.4}}}}}}},
+      {"bodies", {{{"name", "buoy"}, {"rectangle", {{"min", {0.9, 0.35}}, {"max", {1.1, 0.45}}}}, {"density", 500},
+                   {"dof", "heave"}, {"pto", {{"damping", 100}}},
+                   {"analysis", {{"from_time", 1.0}, {"wave_height", 0.02}, {"wave_period", T}, {"water_depth", 0.4}}}}}}};
+  const Case c = parse_case(j);
+  const fs::path dir = fs::temp_directory_path() / ("wecopt_stop_replay_body_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    ResultsWriter w((dir / "results.h5").string(), false, 0);
+    w.write_metadata(c.canonical, "test");
+    w.write_series({std::make_shared<HandMadeBuoy>()});
+  }
+  ASSERT_EQ(read_case_metadata((dir / "results.h5").string()), c.canonical);
+  std::ofstream(dir / "summary.json") << nlohmann::json{
+      {"simulated_time", 21.0}, {"wall_seconds", 100.0},
+      {"figures", {{"buoy", {{"dof", "heave"}, {"mass", 10.0}, {"inertia", 0.1}, {"mean_power", 2.0},
+                             {"mean_power_se", 0.3}, {"mean_power_periods", 10}}}}}}.dump();
+  StopRule rule;
+  rule.figure = "buoy.mean_power";
+  rule.min_periods = 3;
+  rule.relative_se = 1.0;
+  const auto r = devices::replay_stop_rule(dir.string(), rule);
+  EXPECT_EQ(r.monitor, "buoy");
+  ASSERT_EQ(r.checks.size(), 10u);
+  for (int n = 1; n <= 10; ++n) {
+    std::vector<double> v;
+    for (int k = 0; k < n; ++k) v.push_back(1.0 + k % 3);
+    const auto s = waves::period_statistics(v);
+    const auto& ch = r.checks[n - 1];
+    EXPECT_NEAR(ch.time, 1 + n * T, 1e-12);
+    EXPECT_EQ(ch.periods, n) << "after " << n << " periods";
+    EXPECT_NEAR(ch.value, s.mean, 0.01 * s.mean) << "after " << n << " periods";
+    if (n >= 3) EXPECT_NEAR(ch.se, s.standard_error, 0.05 * s.standard_error) << "after " << n << " periods";
+  }
+  // The first check with 3 periods and an SE within the figure: 1, 2, 3 W/m have SE 0.58 on a mean of 2.
+  ASSERT_TRUE(r.stop);
+  EXPECT_EQ(*r.stop, 2u);
+  EXPECT_DOUBLE_EQ(r.full_value, 2.0);
   fs::remove_all(dir);
 }

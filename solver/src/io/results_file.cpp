@@ -191,6 +191,18 @@ void ResultsWriter::write_xdmf() const {
 }
 
 namespace {
+nlohmann::json read_case_metadata_unchecked(const std::string& path) {
+  std::lock_guard lock(hdf5_mutex());
+  H5::Exception::dontPrint();
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  H5::Group root = f.openGroup("/");
+  if (!root.attrExists("case")) return nullptr;
+  H5::Attribute a = root.openAttribute("case");
+  std::string text;
+  a.read(a.getStrType(), text);
+  return nlohmann::json::parse(text);
+}
+
 std::vector<double> read_snapshot_times_unchecked(const std::string& path) {
   std::lock_guard lock(hdf5_mutex());
   H5::Exception::dontPrint();
@@ -251,6 +263,10 @@ auto reading(const std::string& path, Read read) {
 
 std::vector<double> read_snapshot_times(const std::string& path) {
   return reading(path, [&] { return read_snapshot_times_unchecked(path); });
+}
+
+nlohmann::json read_case_metadata(const std::string& path) {
+  return reading(path, [&] { return read_case_metadata_unchecked(path); });
 }
 
 Snapshot read_snapshot(const std::string& path, int index) {

@@ -56,6 +56,8 @@ struct Snapshot {
 // Reading a finished (or running) file: for analysis, the service and tests.
 std::vector<double> read_snapshot_times(const std::string& path);
 Snapshot read_snapshot(const std::string& path, int index);
+// The canonical case the run wrote (`write_metadata`); null when absent.
+nlohmann::json read_case_metadata(const std::string& path);
 // monitor -> series name -> values
 std::map<std::string, std::map<std::string, std::vector<double>>> read_all_series(const std::string& path);
 

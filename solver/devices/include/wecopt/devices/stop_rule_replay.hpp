@@ -24,7 +24,7 @@ struct StopReplayCheck {
 
 struct StopReplay {
   StopRule rule;
-  std::string monitor;  // the device monitor that reports the figure
+  std::string monitor;  // the device monitor or the body that reports the figure
   std::vector<StopReplayCheck> checks;
   std::optional<std::size_t> stop;  // the first check that holds
   double simulated_time = 0, wall_seconds = 0;  // of the full run
@@ -32,9 +32,11 @@ struct StopReplay {
   int full_periods = 0;
 };
 
-// Throws std::runtime_error when no device monitor of the run reports the
-// figure (bodies' figures are not replayed: their window counts back from
-// the run's end) or its window has no wave period.
+// A device's figure is recomputed with its window cut at each whole period;
+// a body's from its record cut at its analysis' from_time plus each whole
+// wave period (a body's figures count their periods back from the record's
+// end). Throws std::runtime_error when no device or body of the run
+// reports the figure, or it has no wave period to check at.
 StopReplay replay_stop_rule(const std::string& dir, const StopRule& rule);
 
 nlohmann::json replay_json(const StopReplay& r);
