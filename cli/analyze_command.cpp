@@ -170,7 +170,8 @@ int analyze_main(int argc, char** argv) {
     }
     nlohmann::json analysis = nlohmann::json::object();
     // A device run with no waves section has no wave to analyse; any other run must have one.
-    if (figures.contains("paddle") || device.empty())
+    // A body's stop_when replay needs neither.
+    if (figures.contains("paddle") || (device.empty() && !stop_rule))
       analysis = analyze_wave_run(read_all_series((root / "results.h5").string()), figures, options);
     if (!device.empty()) analysis["devices"] = device;
     add_overtopping_at_incident_height(analysis);
