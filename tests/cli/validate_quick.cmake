@@ -73,3 +73,21 @@ execute_process(COMMAND ${WECOPT} validate --tier quick --report-only --out ${OU
 if(rc4 EQUAL 0 OR NOT log4 MATCHES "there is no store")
   message(FATAL_ERROR "--report-only on a missing store exited ${rc4}:\n${log4}")
 endif()
+# Two seeds of the still tank in the same store: seed 0 is the case already
+# run (answered from the store), seed 1 runs; every check carries both
+# seeds' values and their spread.
+execute_process(COMMAND ${WECOPT} validate --tier quick --only still_tank --seeds 2 --threads 2 --out ${OUT}-seeds
+                        --db ${OUT}/validation.db --data ${OUT}/data
+                RESULT_VARIABLE rc5 OUTPUT_QUIET ERROR_VARIABLE log5)
+file(READ ${OUT}-seeds/report.json report5)
+string(JSON seeds5 GET ${report5} seeds)
+string(JSON count5 GET ${report5} rows 0 checks 0 seeds count)
+string(JSON ncases5 LENGTH ${report5} rows 0 cases)
+string(JSON seed0_from_store GET ${report5} rows 0 cases 0 from_store)
+string(JSON seed1_name GET ${report5} rows 0 cases 1 name)
+string(JSON seed1_from_store GET ${report5} rows 0 cases 1 from_store)
+if(NOT seeds5 EQUAL 2 OR NOT count5 EQUAL 2 OR NOT ncases5 EQUAL 2 OR NOT seed0_from_store OR seed1_from_store
+   OR NOT seed1_name STREQUAL "still_tank.quick.seed1")
+  message(FATAL_ERROR "--seeds 2: seeds ${seeds5}, values per check ${count5}, cases ${ncases5} (seed 0 from the store "
+                      "${seed0_from_store}; ${seed1_name} from the store ${seed1_from_store}):\n${log5}")
+endif()
