@@ -8,6 +8,7 @@
 #include "wecopt/devices/device_figures.hpp"
 #include "wecopt/solver/body_figures.hpp"
 #include "wecopt/solver/results_file.hpp"
+#include "wecopt/solver/stop_rule_watch.hpp"
 
 namespace wecopt::devices {
 
@@ -15,12 +16,6 @@ namespace {
 
 double number_or_nan(const nlohmann::json& j, const std::string& key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
-}
-
-// The rule's verdict on one reading, as StopRuleWatch gives it in the run.
-bool rule_holds(const StopRule& rule, double value, double se, int periods) {
-  return periods >= rule.min_periods && std::isfinite(se) && std::isfinite(value) && value != 0 &&
-         se <= rule.relative_se * std::abs(value);
 }
 
 int periods_of(const nlohmann::json& f, const std::string& key) {
@@ -34,7 +29,7 @@ void add_check(StopReplay& r, double time, const nlohmann::json& figures, const 
   c.value = number_or_nan(figures, key);
   c.se = number_or_nan(figures, key + "_se");
   c.periods = periods_of(figures, key);
-  c.holds = rule_holds(r.rule, c.value, c.se, c.periods);
+  c.holds = stop_rule_holds(r.rule, c.value, c.se, c.periods);
   if (c.holds && !r.stop) r.stop = r.checks.size();
   r.checks.push_back(c);
 }

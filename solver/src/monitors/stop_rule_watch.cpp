@@ -22,6 +22,11 @@ double number_or_nan(const nlohmann::json& j, const std::string& key) {
 
 }  // namespace
 
+bool stop_rule_holds(const StopRule& rule, double value, double se, int periods) {
+  return periods >= rule.min_periods && std::isfinite(se) && std::isfinite(value) && value != 0 &&
+         se <= rule.relative_se * std::abs(value);
+}
+
 bool StopRuleWatch::holds(double t, const std::vector<std::shared_ptr<Monitor>>& monitors) {
   if (t + 1e-9 < next_check_) return false;
   const auto dot = rule_.figure.find('.');
@@ -44,8 +49,7 @@ bool StopRuleWatch::holds(double t, const std::vector<std::shared_ptr<Monitor>>&
     periods_ = static_cast<int>(std::isfinite(number_or_nan(f, key + "_periods")) ? f[key + "_periods"].get<double>()
                                                                                   : 0);
     checked_at_ = t;
-    return periods_ >= rule_.min_periods && std::isfinite(se_) && std::isfinite(value_) && value_ != 0 &&
-           se_ <= rule_.relative_se * std::abs(value_);
+    return stop_rule_holds(rule_, value_, se_, periods_);
   }
   next_check_ = t + 1.0;  // no monitor reports it yet (a body's first samples)
   return false;

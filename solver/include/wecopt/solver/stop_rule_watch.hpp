@@ -15,6 +15,11 @@
 
 namespace wecopt {
 
+// The rule on one reading of its figure: at least min_periods periods and
+// se <= relative_se |value|. The run's watch and `wecopt analyze
+// --stop-when`'s replay both ask this.
+bool stop_rule_holds(const StopRule& rule, double value, double se, int periods);
+
 class StopRuleWatch {
  public:
   explicit StopRuleWatch(StopRule rule) : rule_(std::move(rule)) {}
