@@ -78,19 +78,50 @@ void Store::accept_solver_versions(std::vector<std::string> versions) {
   accepted_solver_versions_ = std::move(versions);
 }
 
-bool Store::answer_from_cache(std::int64_t case_id, const std::string& hash, std::int64_t stamp) {
+namespace {
+
+struct CachedCase {
+  std::int64_t id;
+  std::string solver_version;
+};
+
+// The succeeded case (other than `except`) that answers `hash`: computed
+// by solver `own` if one was, else by one of `accepted`.
+std::optional<CachedCase> cached_case(Connection& c, const std::string& hash, std::int64_t except, const std::string& own,
+                                      const std::vector<std::string>& accepted) {
   std::string versions = "?2";
-  for (std::size_t k = 0; k < accepted_solver_versions_.size(); ++k) versions += ", ?" + std::to_string(k + 4);
-  Statement find(*writer_,
-                 "SELECT id, solver_version FROM cases WHERE case_hash = ?1 AND solver_version IN (" +
-                     versions + ") AND state = 'succeeded' AND id <> ?3 "
-                     "ORDER BY solver_version = ?2 DESC, id LIMIT 1");
-  find.bind(1, hash).bind(2, solver_version_).bind(3, case_id);
-  for (std::size_t k = 0; k < accepted_solver_versions_.size(); ++k)
-    find.bind(static_cast<int>(k + 4), accepted_solver_versions_[k]);
-  if (!find.step()) return false;
-  const std::int64_t source = find.integer(0);
-  const std::string source_version = find.text(1);
+  for (std::size_t k = 0; k < accepted.size(); ++k) versions += ", ?" + std::to_string(k + 4);
+  Statement find(c,
+                 "SELECT id, solver_version FROM cases WHERE case_hash = ?1 AND solver_version IN (" + versions +
+                     ") AND state = 'succeeded' AND id <> ?3 ORDER BY solver_version = ?2 DESC, id LIMIT 1");
+  find.bind(1, hash).bind(2, own).bind(3, except);
+  for (std::size_t k = 0; k < accepted.size(); ++k) find.bind(static_cast<int>(k + 4), accepted[k]);
+  if (!find.step()) return std::nullopt;
+  return CachedCase{find.integer(0), find.text(1)};
+}
+
+}  // namespace
+
+std::optional<CaseRecord> Store::finished_case(const std::string& hash) {
+  std::vector<std::string> accepted;
+  {
+    std::lock_guard lock(write_mutex_);
+    accepted = accepted_solver_versions_;
+  }
+  std::optional<CachedCase> found;
+  {
+    auto lease = reader();
+    found = cached_case(*lease, hash, 0, solver_version_, accepted);
+  }
+  if (!found) return std::nullopt;
+  return case_by_id(found->id);
+}
+
+bool Store::answer_from_cache(std::int64_t case_id, const std::string& hash, std::int64_t stamp) {
+  const auto found = cached_case(*writer_, hash, case_id, solver_version_, accepted_solver_versions_);
+  if (!found) return false;
+  const std::int64_t source = found->id;
+  const std::string source_version = found->solver_version;
   const double now = unix_now();
   // The answer carries the version of the solver that computed it.
   Statement(*writer_,

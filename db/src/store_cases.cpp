@@ -64,27 +64,6 @@ std::optional<CaseRecord> Store::case_by_id(std::int64_t id) {
   return std::move(one[0]);
 }
 
-std::optional<CaseRecord> Store::finished_case(const std::string& hash) {
-  std::vector<std::string> versions{solver_version_};
-  {
-    std::lock_guard lock(write_mutex_);
-    versions.insert(versions.end(), accepted_solver_versions_.begin(), accepted_solver_versions_.end());
-  }
-  std::string in = "?2";
-  for (std::size_t k = 1; k < versions.size(); ++k) in += ", ?" + std::to_string(k + 2);
-  std::optional<std::int64_t> id;
-  {
-    auto lease = reader();
-    Statement s(*lease, "SELECT id FROM cases WHERE case_hash = ?1 AND state = 'succeeded' AND solver_version IN (" + in +
-                            ") ORDER BY solver_version = ?2 DESC, id LIMIT 1");
-    s.bind(1, hash).bind(2, versions[0]);
-    for (std::size_t k = 1; k < versions.size(); ++k) s.bind(static_cast<int>(k + 2), versions[k]);
-    if (s.step()) id = s.integer(0);
-  }
-  if (!id) return std::nullopt;
-  return case_by_id(*id);
-}
-
 CasePage Store::list_cases(std::int64_t study_id, const CaseQuery& q) {
   auto lease = reader();
   Connection& c = *lease;
